@@ -1,0 +1,205 @@
+r"""Rolling motions by integration of the regular vector form.
+
+:func:`simulate` integrates Proposition 1 (:func:`ttlib.equations.vector_rhs`)
+with ``scipy.integrate.solve_ivp`` (DOP853), together with
+
+* a body-fixed unit vector :math:`b_1`, :math:`\dot b_1 = \omega\times b_1`,
+  which completes the orientation so that ψ can be read off, and
+* the horizontal position of the centre of mass,
+  :math:`\dot s = v_{CM} = -\omega\times a` (rolling condition); its height is
+  :math:`s_z = R(1-\alpha\cos\theta)` (contact with the plane :math:`z = 0`).
+
+The Euler angles are computed from :math:`(\hat 3, b_1)` afterwards, so the
+integration is regular at :math:`\theta = 0, \pi`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import solve_ivp
+
+from .equations import contact_force, rolling_kernel
+from .integrals import vector_integrals
+from .kinematics import as_state, body_axis_1, euler_along_path, euler_to_vector
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = ["Trajectory", "simulate", "check_times", "solve"]
+
+#: Default tolerances of the integrations (relative and absolute).
+RTOL = 1e-13
+ATOL = 1e-13
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    r"""A sampled motion of the top.
+
+    All arrays have N rows, one per time of ``t``.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+        Times [s].
+    theta, phi, psi : ndarray, shape (N,)
+        Euler angles [rad]; φ and ψ unwrapped (continuous).
+    theta_dot, phi_dot, omega3 : ndarray, shape (N,)
+        [rad/s]; :math:`\omega_3 = \dot\psi + \dot\varphi\cos\theta`.
+    omega : ndarray, shape (N, 3)
+        Angular velocity in the inertial frame [rad/s].
+    e3 : ndarray, shape (N, 3)
+        Symmetry axis (unit vector).
+    com : ndarray, shape (N, 3)
+        Position of the centre of mass [m]; the plane is z = 0.
+    com_velocity : ndarray, shape (N, 3)
+        Velocity of the centre of mass [m/s].
+    D, lam, E : ndarray, shape (N,)
+        Integrals of motion along the path (vector formulas).
+    force : ndarray, shape (N, 3)
+        Total contact force at the contact point [N].
+    """
+
+    t: NDArray
+    theta: NDArray
+    phi: NDArray
+    psi: NDArray
+    theta_dot: NDArray
+    phi_dot: NDArray
+    omega3: NDArray
+    omega: NDArray
+    e3: NDArray
+    com: NDArray
+    com_velocity: NDArray
+    D: NDArray
+    lam: NDArray
+    E: NDArray
+    force: NDArray
+    solver_message: str = field(default="", compare=False)
+
+    @property
+    def contact_point(self) -> NDArray:
+        r"""Position of the contact point :math:`s + a` [m], shape (N, 3); its z is 0."""
+        return self.com + self._a
+
+    @property
+    def _a(self) -> NDArray:
+        R_alpha_e3 = self._R * self._alpha * self.e3
+        return R_alpha_e3 - self._R * np.array([0.0, 0.0, 1.0])
+
+    @property
+    def contact_velocity(self) -> NDArray:
+        r"""Velocity of the material point at the contact, :math:`v_{CM} + \omega\times a` [m/s], shape (N, 3)."""
+        return self.com_velocity + np.cross(self.omega, self._a)
+
+    @property
+    def normal_force(self) -> NDArray:
+        """Vertical component of the contact force [N], shape (N,)."""
+        return self.force[:, 2]
+
+    @property
+    def tangential_force(self) -> NDArray:
+        """Horizontal part of the contact force [N], shape (N, 2)."""
+        return self.force[:, :2]
+
+    # set by the simulation functions (geometry needed by the derived properties)
+    _R: float = field(default=np.nan, repr=False, compare=False)
+    _alpha: float = field(default=np.nan, repr=False, compare=False)
+
+
+def check_times(t_eval: ArrayLike) -> NDArray:
+    """Validate the output times: a finite, strictly increasing 1-D array of at least 2 values."""
+    t = np.asarray(t_eval, dtype=float)
+    if t.ndim != 1 or t.size < 2:
+        raise ValueError(f"t_eval must be a 1-D array of at least 2 times, got shape {t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise ValueError("t_eval must be finite")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("t_eval must be strictly increasing")
+    return t
+
+
+def solve(rhs, y0: NDArray, t: NDArray, rtol: float, atol: float, max_step: float,
+          events=None):
+    """Run DOP853 from ``t[0]`` to ``t[-1]`` with dense output; raise ``RuntimeError`` on failure.
+
+    Returns the ``OdeResult`` and the sample times: the union of ``t`` and the
+    solver's own steps (fine enough to unwrap the angles).
+    """
+    for name, tol in (("rtol", rtol), ("atol", atol)):
+        if not (np.isfinite(tol) and tol > 0):
+            raise ValueError(f"{name} must be a positive number, got {tol!r}")
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, method="DOP853", rtol=rtol, atol=atol,
+                    dense_output=True, max_step=max_step, events=events)
+    if sol.status == -1:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    t_end = sol.t[-1]
+    t_out = t[t <= t_end]
+    fine = np.union1d(t_out, sol.t)
+    return sol, t_out, fine
+
+
+def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float = RTOL,
+             atol: float = ATOL, max_step: float = np.inf) -> Trajectory:
+    r"""Integrate a rolling motion from an Euler state.
+
+    Parameters
+    ----------
+    top : TippeTop
+    y0 : array_like, shape (6,)
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s] at time ``t_eval[0]``.  It may lie at a pole
+        (θ = 0 or π): the integration uses the vector form.
+    t_eval : array_like, shape (N,)
+        Strictly increasing output times [s].
+    rtol, atol : float, optional
+        Tolerances of DOP853 (default 1e-13 each, near the solver's floor 100 eps).
+    max_step : float, optional
+        Largest step of the solver [s].
+
+    Returns
+    -------
+    Trajectory
+
+    Raises
+    ------
+    ValueError
+        For a malformed state or time array.
+    RuntimeError
+        If the solver fails.
+    """
+    y0 = as_state(y0, 6, "y0")
+    if y0.ndim != 1:
+        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    t = check_times(t_eval)
+    vec0 = euler_to_vector(y0)
+    b10 = body_axis_1(y0[0], y0[1], y0[2])
+    state0 = np.concatenate([vec0, b10, [0.0, 0.0]])
+
+    kernel = rolling_kernel(top)
+
+    def rhs(_t, x):
+        return kernel(x)
+
+    sol, t_out, fine = solve(rhs, state0, t, rtol, atol, max_step)
+    return _rolling_trajectory(top, sol, t_out, fine, sol.message)
+
+
+def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray, message: str) -> Trajectory:
+    x_fine = sol.sol(fine)
+    angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
+    keep = np.searchsorted(fine, t_out)
+    x = x_fine[:, keep]
+    omega, e3 = x[:3], x[3:6]
+    a = top.R * (top.alpha * e3 - np.array([[0.0], [0.0], [1.0]]))
+    com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
+    D, lam, E = vector_integrals(top, x[:6])
+    return Trajectory(
+        t=t_out, **{k: v[keep] for k, v in angles.items()},
+        omega=omega.T.copy(), e3=e3.T.copy(), com=com.T.copy(),
+        com_velocity=(-np.cross(omega, a, axis=0)).T.copy(),
+        D=D, lam=lam, E=E, force=contact_force(top, x[:6]).T.copy(),
+        solver_message=message, _R=top.R, _alpha=top.alpha)

@@ -1,0 +1,194 @@
+r"""Symbolic derivations of the rolling tippe top (sympy).
+
+Everything the book states as a formula is derived here from the vector
+equations of motion, not copied from the paper.  The chapters display these
+objects and the tests check the numerical code in :mod:`ttlib.equations` and
+:mod:`ttlib.integrals` against them.
+
+Conventions (the paper's, Section 2):
+
+* the moving frame :math:`(\hat 1, \hat 2, \hat 3)` has :math:`\hat 3` on the
+  symmetry axis and :math:`\hat 2` horizontal; it rotates with
+  :math:`\omega_{\rm ref} = -\dot\varphi\sin\theta\,\hat 1 + \dot\theta\,\hat 2
+  + \dot\varphi\cos\theta\,\hat 3`;
+* in that frame :math:`\hat z = (-\sin\theta, 0, \cos\theta)`,
+  :math:`a = R(\sin\theta, 0, \alpha - \cos\theta)`,
+  :math:`\omega = (-\dot\varphi\sin\theta, \dot\theta, \omega_3)`,
+  :math:`L = (I_1\omega_1, I_1\omega_2, I_3\omega_3)`.
+
+All functions are cached: the first call costs a few seconds, later calls
+nothing.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+__all__ = [
+    "t", "m", "R", "alpha", "I1", "I3", "g",
+    "theta", "phi", "psi", "omega3",
+    "frame_vectors", "vector_equation_components", "euler_accelerations",
+    "paper_component_equations", "paper_euler_accelerations",
+    "integral_expressions", "integral_time_derivatives",
+]
+
+t = sp.Symbol("t", real=True)
+m, R, I1, I3, g = sp.symbols("m R I_1 I_3 g", positive=True)
+alpha = sp.Symbol("alpha", positive=True)
+
+theta = sp.Function("theta", real=True)(t)
+phi = sp.Function("varphi", real=True)(t)
+psi = sp.Function("psi", real=True)(t)
+omega3 = sp.Function("omega_3", real=True)(t)
+
+
+def _d(expr: sp.Expr) -> sp.Expr:
+    return sp.diff(expr, t)
+
+
+@lru_cache(maxsize=None)
+def frame_vectors() -> dict[str, sp.Matrix]:
+    r"""Components in the moving frame of :math:`\hat z`, :math:`a`, :math:`\omega`, :math:`L`, :math:`\omega_{\rm ref}`."""
+    s, c = sp.sin(theta), sp.cos(theta)
+    zhat = sp.Matrix([-s, 0, c])
+    a = R * sp.Matrix([s, 0, alpha - c])
+    omega = sp.Matrix([-_d(phi) * s, _d(theta), omega3])
+    L = sp.Matrix([I1 * omega[0], I1 * omega[1], I3 * omega[2]])
+    omega_ref = sp.Matrix([-_d(phi) * s, _d(theta), _d(phi) * c])
+    return {"zhat": zhat, "a": a, "omega": omega, "L": L, "omega_ref": omega_ref}
+
+
+def _frame_derivative(x: sp.Matrix) -> sp.Matrix:
+    """Inertial time derivative of a vector given by its moving-frame components."""
+    w = frame_vectors()["omega_ref"]
+    return x.diff(t) + w.cross(x)
+
+
+@lru_cache(maxsize=None)
+def vector_equation_components() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    r"""Components along :math:`\hat 1,\hat 2,\hat 3` of Proposition 1.
+
+    Returns the three expressions
+    :math:`\dot L - a\times[m g\hat z - m\,(\omega\times a)^{\cdot}]`, each of
+    which vanishes on a rolling motion.  They are linear in
+    :math:`\ddot\theta, \ddot\varphi, \dot\omega_3`.
+    """
+    v = frame_vectors()
+    a, zhat, omega, L = v["a"], v["zhat"], v["omega"], v["L"]
+    lhs = _frame_derivative(L)
+    rhs = a.cross(m * g * zhat - m * _frame_derivative(omega.cross(a)))
+    return tuple(sp.expand(lhs[i] - rhs[i]) for i in range(3))
+
+
+@lru_cache(maxsize=None)
+def euler_accelerations() -> dict[str, sp.Expr]:
+    r"""The coordinate equations, solved for the highest derivatives.
+
+    Returns
+    -------
+    dict
+        ``{"theta_ddot": ..., "phi_ddot": ..., "omega3_dot": ...}`` in terms of
+        the plain symbols ``th, thd, phd, w3`` (θ, θ̇, φ̇, ω3) and the parameters.
+    """
+    th, thd, phd, w3 = sp.symbols("theta theta_dot phi_dot omega_3", real=True)
+    thdd, phdd, w3d = sp.symbols("theta_ddot phi_ddot omega3_dot", real=True)
+    subs = [
+        (sp.Derivative(theta, (t, 2)), thdd),
+        (sp.Derivative(phi, (t, 2)), phdd),
+        (sp.Derivative(omega3, t), w3d),
+        (sp.Derivative(theta, t), thd),
+        (sp.Derivative(phi, t), phd),
+    ]
+    eqs = [e.subs(subs).subs({omega3: w3}).subs({theta: th}) for e in vector_equation_components()]
+    sol = sp.solve(eqs, [thdd, phdd, w3d], dict=True)[0]
+    return {
+        "theta_ddot": sp.simplify(sol[thdd]),
+        "phi_ddot": sp.simplify(sol[phdd]),
+        "omega3_dot": sp.simplify(sol[w3d]),
+        "symbols": (th, thd, phd, w3),
+    }
+
+
+def paper_component_equations() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    r"""The paper's equations (firstcomp)–(thirdcomp), transcribed as printed.
+
+    Each is returned as ``lhs - rhs``; they are in the same Euler-angle
+    functions of ``t`` as :func:`vector_equation_components`.
+    """
+    s, c = sp.sin(theta), sp.cos(theta)
+    thd, phd = _d(theta), _d(phi)
+    thdd, phdd, w3d = _d(thd), _d(phd), _d(omega3)
+    w3 = omega3
+    A = alpha - c
+    first = (I3 * w3 * thd - 2 * I1 * phd * thd * c - I1 * phdd * s
+             + m * R**2 * A * (-phdd * s * A - 2 * phd * thd * c * A - w3d * s - w3 * thd * c))
+    second = (I1 * thdd - I1 * phd**2 * s * c + I3 * w3 * phd * s
+              + m * R**2 * s * (thd**2 * alpha + w3 * phd * s**2 + thdd * s + phd**2 * s**2 * A)
+              + m * R**2 * A * (thdd * A - phd * w3 * s * c - phd**2 * s * c * A)
+              + alpha * m * g * R * s)
+    third = I3 * w3d + m * R**2 * s * (2 * phd * thd * c * A + phdd * s * A + w3d * s + w3 * thd * c)
+    return first, second, third
+
+
+def paper_euler_accelerations() -> dict[str, sp.Expr]:
+    r"""The paper's equations (theequations), as printed, in the plain symbols of :func:`euler_accelerations`."""
+    th, thd, phd, w3 = euler_accelerations()["symbols"]
+    s, c = sp.sin(th), sp.cos(th)
+    A = alpha - c
+    mR2 = m * R**2
+    theta_ddot = s / (I1 + mR2 * (A**2 + s**2)) * (
+        phd**2 * (-mR2 * A * (1 - alpha * c) + I1 * c)
+        + w3 * phd * (mR2 * (alpha * c - 1) - I3)
+        - mR2 * thd**2 * alpha - m * R * alpha * g)
+    den = I1 * I3 + mR2 * I1 * s**2 + mR2 * I3 * A**2
+    phi_ddot = (w3 * thd / s * (I3**2 + mR2 * I3 * (1 - alpha * c)) / den
+                - 2 * phd * thd * c / s)
+    omega3_dot = -w3 * thd * s * (mR2 * I3 * A + mR2 * I1 * c) / den
+    return {"theta_ddot": theta_ddot, "phi_ddot": phi_ddot, "omega3_dot": omega3_dot}
+
+
+@lru_cache(maxsize=None)
+def integral_expressions() -> dict[str, sp.Expr]:
+    r"""D, λ and E built from the vector objects.
+
+    * :math:`D = (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2
+      + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2}`,
+    * :math:`\lambda = -L\cdot a / R` (the paper's coordinate formula; the paper's
+      :math:`-L\cdot a` carries an extra factor :math:`R`),
+    * :math:`E = \tfrac12 m v_{CM}^2 + \tfrac12\omega\cdot L + m g\,s\cdot\hat z`
+      with :math:`v_{CM} = -\omega\times a` and :math:`s\cdot\hat z = R(1-\alpha\cos\theta)`.
+
+    Returned in the Euler-angle functions of ``t``.
+    """
+    v = frame_vectors()
+    a, zhat, omega, L = v["a"], v["zhat"], v["omega"], v["L"]
+    e3 = sp.Matrix([0, 0, 1])
+    cz = zhat.dot(e3)
+    D = omega.dot(e3) * sp.sqrt(I1 * I3 + m * R**2 * I3 * (alpha - cz) ** 2 + m * R**2 * I1 * (1 - cz**2))
+    lam = sp.expand(-L.dot(a) / R)
+    vcm = -omega.cross(a)
+    E = sp.Rational(1, 2) * m * vcm.dot(vcm) + sp.Rational(1, 2) * omega.dot(L) + m * g * R * (1 - alpha * sp.cos(theta))
+    return {"D": D, "lambda": lam, "E": sp.expand(E)}
+
+
+@lru_cache(maxsize=None)
+def integral_time_derivatives() -> dict[str, sp.Expr]:
+    r"""dD/dt, dλ/dt, dE/dt on rolling motions, simplified: each is identically zero.
+
+    The second derivatives are eliminated with :func:`euler_accelerations`.
+    """
+    acc = euler_accelerations()
+    th, thd, phd, w3 = acc["symbols"]
+    subs = [
+        (sp.Derivative(theta, (t, 2)), acc["theta_ddot"]),
+        (sp.Derivative(phi, (t, 2)), acc["phi_ddot"]),
+        (sp.Derivative(omega3, t), acc["omega3_dot"]),
+        (sp.Derivative(theta, t), thd),
+        (sp.Derivative(phi, t), phd),
+    ]
+    out = {}
+    for name, expr in integral_expressions().items():
+        dexpr = sp.diff(expr, t).subs(subs).subs({omega3: w3}).subs({theta: th})
+        out[name] = sp.simplify(sp.together(dexpr))
+    return out

@@ -1,0 +1,39 @@
+"""Shared hypothesis strategies: random physical tops and rolling states."""
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import Phase, settings, strategies as st
+
+from ttlib import TippeTop
+
+settings.register_profile("default", deadline=None, max_examples=25, derandomize=True)
+settings.load_profile("default")
+
+#: no shrinking for long integrations (shrinking would rerun them for minutes);
+#: a failing example is reported as drawn
+SLOW_PHASES = (Phase.explicit, Phase.reuse, Phase.generate)
+
+
+@st.composite
+def tops(draw, alpha_max: float = 0.95) -> TippeTop:
+    """A random tippe top: a few grams to half a kilogram, millimetres to decimetres."""
+    m = draw(st.floats(0.005, 0.5))
+    R = draw(st.floats(0.005, 0.1))
+    alpha = draw(st.floats(0.05, alpha_max))
+    k3 = draw(st.floats(0.2, 0.7))          # I3 = k3 m R^2
+    gamma = draw(st.floats(0.55, 1.6))      # I1 = gamma I3 (>= I3/2)
+    I3 = k3 * m * R**2
+    return TippeTop(m=m, R=R, alpha=alpha, I1=gamma * I3, I3=I3)
+
+
+@st.composite
+def euler_states(draw, top: TippeTop, theta_margin: float = 0.05) -> np.ndarray:
+    """A random Euler state away from the poles, rates in units of sqrt(g/R)."""
+    w0 = np.sqrt(top.g / top.R)
+    theta = draw(st.floats(theta_margin, np.pi - theta_margin))
+    phi = draw(st.floats(-np.pi, np.pi))
+    psi = draw(st.floats(-np.pi, np.pi))
+    theta_dot = draw(st.floats(-2, 2)) * w0
+    phi_dot = draw(st.floats(-4, 4)) * w0
+    omega3 = draw(st.floats(-10, 10)) * w0
+    return np.array([theta, phi, psi, theta_dot, phi_dot, omega3])
