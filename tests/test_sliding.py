@@ -89,3 +89,17 @@ def test_state_that_would_jump_rejected():
     """Swinging fast with the centre of mass above the centre (theta near pi), the centre of mass would have to fall faster than g."""
     with pytest.raises(ValueError, match=r"normal force g_n = -[0-9.e+-]+ N <= 0: the top would leave the plane"):
         DEFAULT_TOP.simulate_sliding([2.8, 0, 0, 60.0, 0, 0], [0, 1], mu=0.1, v0=[0.0, 0.0])
+
+
+@given(st.data())
+def test_fast_kernel_matches_vector_formulas(data):
+    from ttlib.kinematics import body_axis_1, euler_to_vector
+    from ttlib.sliding import sliding_kernel, sliding_rhs
+    top = data.draw(tops())
+    y = data.draw(euler_states(top))
+    mu = data.draw(st.floats(0.0, 3.0))
+    v = data.draw(st.lists(st.floats(-1, 1), min_size=2, max_size=2))
+    x = np.concatenate([euler_to_vector(y), body_axis_1(*y[:3]), [0.1, -0.2], v])
+    fast, gn = sliding_kernel(top, mu)(x)
+    ref = sliding_rhs(top, 0.0, x, mu)
+    assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())

@@ -28,7 +28,7 @@ from .kinematics import as_state, body_axis_1, euler_along_path, euler_to_vector
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
-__all__ = ["Trajectory", "simulate", "check_times", "solve"]
+__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "check_times", "solve"]
 
 #: Default tolerances of the integrations (relative and absolute).
 RTOL = 1e-13
@@ -61,6 +61,10 @@ class Trajectory:
         Integrals of motion along the path (vector formulas).
     force : ndarray, shape (N, 3)
         Total contact force at the contact point [N].
+    solver_message : str
+        The integrator's final message.
+    nfev : int
+        Number of right-hand-side evaluations the integrator needed.
     """
 
     t: NDArray
@@ -79,6 +83,7 @@ class Trajectory:
     E: NDArray
     force: NDArray
     solver_message: str = field(default="", compare=False)
+    nfev: int = field(default=0, compare=False)
 
     @property
     def contact_point(self) -> NDArray:
@@ -105,9 +110,50 @@ class Trajectory:
         """Horizontal part of the contact force [N], shape (N, 2)."""
         return self.force[:, :2]
 
+    def relative_drift(self) -> dict[str, NDArray]:
+        r"""Drift of the integrals from their initial values, relative to their natural scales.
+
+        :math:`|D(t)-D(0)|/L_0`, :math:`|\lambda(t)-\lambda(0)|/L_0` with
+        :math:`L_0 = \max(|D(0)|, |\lambda(0)|, I_3|\omega(0)|_\infty)` (in kg m²/s,
+        computed as :math:`I_3` times the largest initial angular velocity
+        component), and :math:`|E(t)-E(0)|/E(0)`.
+
+        Returns
+        -------
+        dict
+            ``{"D": ..., "lam": ..., "E": ...}``, arrays of shape (N,).
+        """
+        scale = max(abs(self.D[0]), abs(self.lam[0]), self._I3 * np.abs(self.omega[0]).max())
+        if scale == 0.0:
+            scale = 1.0
+        return {"D": np.abs(self.D - self.D[0]) / scale,
+                "lam": np.abs(self.lam - self.lam[0]) / scale,
+                "E": np.abs(self.E - self.E[0]) / abs(self.E[0])}
+
+    def nutation_count(self) -> int:
+        r"""Number of complete nutation periods seen: the number of local maxima of θ(t) minus one (≥ 0)."""
+        d = np.diff(self.theta)
+        return max(int(np.sum((d[:-1] > 0) & (d[1:] <= 0))) - 1, 0)
+
+    def path_contact_velocity(self) -> NDArray:
+        r"""Contact-point velocity from the *sampled* centre-of-mass path.
+
+        :math:`v_A = \dot s + \omega\times a` with :math:`\dot s` from second-order
+        finite differences of :attr:`com` (``numpy.gradient``): an independent
+        check of the rolling condition, accurate to :math:`O(\Delta t^2)`.
+
+        Returns
+        -------
+        ndarray, shape (N, 3)
+            [m/s]
+        """
+        v = np.gradient(self.com, self.t, axis=0, edge_order=2)
+        return v + np.cross(self.omega, self._a)
+
     # set by the simulation functions (geometry needed by the derived properties)
     _R: float = field(default=np.nan, repr=False, compare=False)
     _alpha: float = field(default=np.nan, repr=False, compare=False)
+    _I3: float = field(default=np.nan, repr=False, compare=False)
 
 
 def check_times(t_eval: ArrayLike) -> NDArray:
@@ -185,10 +231,10 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
         return kernel(x)
 
     sol, t_out, fine = solve(rhs, state0, t, rtol, atol, max_step)
-    return _rolling_trajectory(top, sol, t_out, fine, sol.message)
+    return _rolling_trajectory(top, sol, t_out, fine)
 
 
-def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray, message: str) -> Trajectory:
+def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray) -> Trajectory:
     x_fine = sol.sol(fine)
     angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
     keep = np.searchsorted(fine, t_out)
@@ -202,4 +248,64 @@ def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray, mes
         omega=omega.T.copy(), e3=e3.T.copy(), com=com.T.copy(),
         com_velocity=(-np.cross(omega, a, axis=0)).T.copy(),
         D=D, lam=lam, E=E, force=contact_force(top, x[:6]).T.copy(),
-        solver_message=message, _R=top.R, _alpha=top.alpha)
+        solver_message=sol.message, nfev=int(sol.nfev), _R=top.R, _alpha=top.alpha, _I3=top.I3)
+
+
+@dataclass(frozen=True)
+class EulerSolution:
+    """Result of integrating the coordinate form directly (:func:`simulate_euler`).
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+    y : ndarray, shape (6, N)
+        Euler states ``(theta, phi, psi, theta_dot, phi_dot, omega3)``.
+    nfev : int
+        Number of right-hand-side evaluations the solver needed.
+    success : bool
+        False if the solver gave up (typically near a pole).
+    message : str
+    """
+
+    t: NDArray
+    y: NDArray
+    nfev: int
+    success: bool
+    message: str
+
+
+def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float = RTOL,
+                   atol: float = ATOL) -> EulerSolution:
+    r"""Integrate the coordinate equations (:func:`ttlib.equations.euler_rhs`) directly.
+
+    Meant for comparison with :func:`simulate`: the coordinate form is
+    singular at :math:`\theta = 0, \pi`, so near a pole the solver needs many
+    more steps or fails.  A failure is reported in the result, not raised.
+
+    Parameters
+    ----------
+    y0 : array_like, shape (6,)
+        Initial Euler state, away from the poles.
+    t_eval : array_like, shape (N,)
+        Strictly increasing output times [s].
+
+    Returns
+    -------
+    EulerSolution
+    """
+    y0 = as_state(y0, 6, "y0")
+    if y0.ndim != 1:
+        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    t = check_times(t_eval)
+    from .equations import euler_rhs
+
+    def rhs(tt, y):
+        try:
+            return euler_rhs(top, tt, y)
+        except ValueError:          # stepped onto a pole: let the solver see a blow-up
+            return np.full(6, np.inf)
+
+    with np.errstate(all="ignore"):
+        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
+    return EulerSolution(t=sol.t, y=sol.y, nfev=int(sol.nfev), success=bool(sol.status == 0),
+                         message=str(sol.message))

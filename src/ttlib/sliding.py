@@ -40,7 +40,7 @@ from .simulation import ATOL, RTOL, Trajectory, check_times, solve
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
-__all__ = ["SlidingTrajectory", "sliding_rhs", "simulate_sliding"]
+__all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding"]
 
 _Z = np.array([0.0, 0.0, 1.0])
 
@@ -163,17 +163,18 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         if v0.shape != (2,) or not np.all(np.isfinite(v0)):
             raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
     state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0], v0])
-    gn0 = _dynamics(top, state0, mu)[6]
+    kernel = sliding_kernel(top, mu)
+    gn0 = kernel(state0)[1]
     if not gn0 > 0.0:
         raise ValueError(f"the initial state needs a normal force g_n = {gn0:.6g} N <= 0: "
                          "the top would leave the plane at once, which this model does not describe")
 
     def lift_off(_t, x):
-        return _dynamics(top, x, mu)[6]
+        return kernel(x)[1]
     lift_off.terminal = True
     lift_off.direction = -1
 
-    sol, t_out, fine = solve(lambda tt, x: sliding_rhs(top, tt, x, mu), state0, t, rtol, atol,
+    sol, t_out, fine = solve(lambda _t, x: kernel(x)[0], state0, t, rtol, atol,
                              max_step, events=[lift_off])
     lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
     x_fine = sol.sol(fine)
@@ -190,5 +191,45 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     return SlidingTrajectory(
         t=t_out, **{k: val[keep] for k, val in angles.items()},
         omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
-        D=D, lam=lam, E=E, force=F, solver_message=sol.message,
-        _R=top.R, _alpha=top.alpha, sliding_velocity=vA, mu=mu, contact_lost_at=lost)
+        D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
+        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, mu=mu, contact_lost_at=lost)
+
+
+def sliding_kernel(top: "TippeTop", mu: float):
+    r"""A fast scalar version of :func:`sliding_rhs` for the integrator.
+
+    Returns ``f(x) -> (dx, g_n)`` with plain floats: the derivative of the
+    13-component state and the normal force.  Same formulas as
+    :func:`_dynamics` (the module docstring), written out component by
+    component; tested against it.
+    """
+    m, R, al, I1, I3, grav = top.m, top.R, top.alpha, top.I1, top.I3, top.g
+    dI = I3 - I1
+    Ra = R * al
+    k = dI / I3
+
+    def f(x):
+        w1, w2, w3, n1, n2, n3, b1, b2, b3, _, _, vx, vy = x
+        a1, a2, a3 = Ra * n1, Ra * n2, Ra * n3 - R
+        d1, d2, d3 = w2 * n3 - w3 * n2, w3 * n1 - w1 * n3, w1 * n2 - w2 * n1   # e3_dot
+        vz = -Ra * d3
+        # v_A = v + omega x a (horizontal)
+        u1 = -mu * (vx + w2 * a3 - w3 * a2)
+        u2 = -mu * (vy + w3 * a1 - w1 * a3)
+        u3 = 1.0 - mu * (vz + w1 * a2 - w2 * a1)
+        # p = I^-1 (a x u)
+        c1, c2, c3 = a2 * u3 - a3 * u2, a3 * u1 - a1 * u3, a1 * u2 - a2 * u1
+        cn = k * (c1 * n1 + c2 * n2 + c3 * n3)
+        p1, p2, p3 = (c1 - cn * n1) / I1, (c2 - cn * n2) / I1, (c3 - cn * n3) / I1
+        # q = dI (omega.e3) I^-1 e3_dot ; e3_dot is orthogonal to e3, so I^-1 e3_dot = e3_dot / I1
+        wn = dI * (w1 * n1 + w2 * n2 + w3 * n3) / I1
+        q1, q2, q3 = wn * d1, wn * d2, wn * d3
+        qxe = q1 * n2 - q2 * n1
+        wxd = w1 * d2 - w2 * d1
+        pxe = p1 * n2 - p2 * n1
+        gn = (grav + Ra * (qxe - wxd)) / (1.0 / m + Ra * pxe)
+        return ([gn * p1 - q1, gn * p2 - q2, gn * p3 - q3, d1, d2, d3,
+                 w2 * b3 - w3 * b2, w3 * b1 - w1 * b3, w1 * b2 - w2 * b1,
+                 vx, vy, gn * u1 / m, gn * u2 / m], gn)
+
+    return f
