@@ -28,7 +28,7 @@ from .kinematics import as_state, body_axis_1, euler_along_path, euler_to_vector
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
-__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "check_times", "solve"]
+__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve"]
 
 #: Default tolerances of the integrations (relative and absolute).
 RTOL = 1e-13
@@ -309,3 +309,32 @@ def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: f
         sol = solve_ivp(rhs, (t[0], t[-1]), y0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
     return EulerSolution(t=sol.t, y=sol.y, nfev=int(sol.nfev), success=bool(sol.status == 0),
                          message=str(sol.message))
+
+
+def axis_turning_times(top: "TippeTop", y0: ArrayLike, t_end: float, *, rtol: float = RTOL,
+                       atol: float = ATOL) -> NDArray:
+    r"""Times at which θ(t) has a local minimum, located by the integrator's event finder.
+
+    The event is :math:`\frac{d}{dt}\cos\theta = (\omega\times\hat 3)_z = 0` crossed from
+    above (``cos θ`` at a maximum), found with ``solve_ivp``'s root finder on
+    the DOP853 dense output: accurate to the integration tolerance, not to the
+    sampling.
+
+    Returns
+    -------
+    ndarray
+        Event times in (0, t_end] [s].
+    """
+    y0 = as_state(y0, 6, "y0")
+    vec0 = euler_to_vector(y0)
+    kernel = rolling_kernel(top)
+
+    def event(_t, x):
+        return x[0] * x[4] - x[1] * x[3]
+    event.direction = -1
+    state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0]])
+    sol = solve_ivp(lambda _t, x: kernel(x), (0.0, float(t_end)), state0, method="DOP853",
+                    rtol=rtol, atol=atol, events=[event])
+    if sol.status == -1:
+        raise RuntimeError(f"integration failed: {sol.message}")
+    return sol.t_events[0]

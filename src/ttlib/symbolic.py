@@ -30,7 +30,7 @@ __all__ = [
     "theta", "phi", "psi", "omega3",
     "frame_vectors", "vector_equation_components", "euler_accelerations",
     "paper_component_equations", "paper_euler_accelerations",
-    "integral_expressions", "integral_time_derivatives",
+    "integral_expressions", "integral_time_derivatives", "separation", "paper_separation",
 ]
 
 t = sp.Symbol("t", real=True)
@@ -192,3 +192,51 @@ def integral_time_derivatives() -> dict[str, sp.Expr]:
         dexpr = sp.diff(expr, t).subs(subs).subs({omega3: w3}).subs({theta: th})
         out[name] = sp.simplify(sp.together(dexpr))
     return out
+
+
+@lru_cache(maxsize=None)
+def separation() -> dict[str, sp.Expr]:
+    r"""Derive :math:`g(z)` and :math:`V(z, D, \lambda)` from the energy.
+
+    Starting from :func:`integral_expressions` (E built from the vectors),
+    replace :math:`\cos\theta\to z`, :math:`\sin^2\theta \to 1 - z^2`, eliminate
+    :math:`\dot\varphi` with Jellett's integral and :math:`\omega_3` with Routh's.
+    Then :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
+
+    Returns
+    -------
+    dict
+        ``{"g": g(z), "V": V(z, D, lam), "d": d(z), "symbols": (z, D, lam, theta_dot)}``.
+    """
+    z = sp.Symbol("z", real=True)
+    D, lam = sp.symbols("D lambda", real=True)
+    thd, phd, w3 = sp.symbols("theta_dot phi_dot omega_3", real=True)
+    beta = m * R**2 / I3
+    gamma = I1 / I3
+    d = gamma + beta * (alpha - z) ** 2 + beta * gamma * (1 - z**2)
+    E = integral_expressions()["E"]
+    E = E.subs({sp.Derivative(theta, t): thd, sp.Derivative(phi, t): phd}).subs(omega3, w3)
+    E = sp.expand(E).subs(sp.sin(theta) ** 2, 1 - sp.cos(theta) ** 2)
+    E = sp.expand(E).subs(sp.cos(theta), z)
+    assert not E.has(theta), "sin(theta) left over in E"
+    w3_of = D / (I3 * sp.sqrt(d))
+    phd_of = (lam + (alpha - z) * I3 * w3_of) / (I1 * (1 - z**2))
+    E = E.subs({phd: phd_of, w3: w3_of})
+    g_z = sp.simplify(E.coeff(thd, 2))
+    V_z = sp.simplify(E.subs(thd, 0))
+    return {"g": g_z, "V": V_z, "d": d, "symbols": (z, D, lam, thd)}
+
+
+def paper_separation() -> dict[str, sp.Expr]:
+    r"""The paper's g(cos θ) and V(z, D, λ) (equation (sepeq)), as printed, in the symbols of :func:`separation`."""
+    z, D, lam, _ = separation()["symbols"]
+    beta = m * R**2 / I3
+    gamma = I1 / I3
+    d = gamma + beta * (alpha - z) ** 2 + gamma * beta * (1 - z**2)
+    g_z = sp.Rational(1, 2) * I3 * (beta * ((alpha - z) ** 2 + 1 - z**2) + gamma)
+    M = lam * sp.sqrt(d) + (alpha - z) * D
+    V_z = m * g * R * (1 - alpha * z) + 1 / (2 * I3 * d) * (
+        M**2 * (beta * (alpha - z) ** 2 + gamma) / (gamma**2 * (1 - z**2))
+        + D**2 * (beta * (1 - z**2) + 1)
+        + 2 * D * beta * (alpha - z) * M / gamma)
+    return {"g": g_z, "V": V_z}

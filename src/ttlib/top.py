@@ -150,6 +150,47 @@ class TippeTop:
         from .integrals import vector_integrals
         return vector_integrals(self, y)
 
+    # -------------------------------------------------------------- separation
+    def d(self, z: "ArrayLike") -> "NDArray":
+        """Routh's d(z); see :func:`ttlib.integrals.routh_d`."""
+        from .integrals import routh_d
+        return routh_d(self, z)
+
+    def g_coeff(self, z: "ArrayLike") -> "NDArray":
+        """The coefficient g(z) of θ̇² in E (``top.g`` is gravity); see :func:`ttlib.separation.g_coeff`."""
+        from .separation import g_coeff
+        return g_coeff(self, z)
+
+    def V(self, z: "ArrayLike", D: "ArrayLike", lam: "ArrayLike") -> "NDArray":
+        """The effective potential V(z, D, λ); see :func:`ttlib.separation.V`."""
+        from .separation import V
+        return V(self, z, D, lam)
+
+    def turning_points(self, D, lam, E, theta0=None):
+        """θ1 ≤ θ2 of the motion with integrals (D, λ, E); see :func:`ttlib.separation.turning_points`."""
+        from .separation import turning_points
+        return turning_points(self, D, lam, E, theta0)
+
+    def nutation_period(self, D: float, lam: float, E: float, theta0: float | None = None) -> float:
+        """Period of θ(t) by quadrature; see :func:`ttlib.separation.nutation_period`."""
+        from .separation import nutation_period
+        return nutation_period(self, D, lam, E, theta0)
+
+    def precession_per_period(self, D: float, lam: float, E: float, theta0: float | None = None):
+        """Advance of φ and ψ per nutation period; see :func:`ttlib.separation.precession_per_period`."""
+        from .separation import precession_per_period
+        return precession_per_period(self, D, lam, E, theta0)
+
+    def state_from_integrals(self, D: float, lam: float, E: float, theta: float, sign: int = 1):
+        """An Euler state with integrals (D, λ, E) at θ; see :func:`ttlib.separation.state_from_integrals`."""
+        from .separation import state_from_integrals
+        return state_from_integrals(self, D, lam, E, theta, sign)
+
+    def motion_from_integrals(self, D: float, lam: float, E: float, t, **kwargs):
+        """θ(t), φ(t), ψ(t) by quadrature; see :func:`ttlib.separation.motion_from_integrals`."""
+        from .separation import motion_from_integrals
+        return motion_from_integrals(self, D, lam, E, t, **kwargs)
+
     # -------------------------------------------------------------- simulation
     def simulate(self, y0: "ArrayLike", t_eval: "ArrayLike", **kwargs) -> "Trajectory":
         """Integrate a rolling motion; see :func:`ttlib.simulation.simulate`."""

@@ -1,0 +1,613 @@
+r"""The separation equation of the rolling top: :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
+
+With :math:`z = \cos\theta`, eliminate :math:`\dot\varphi` with Jellett's integral
+and :math:`\omega_3` with Routh's:
+
+.. math::
+
+   \omega_3 = \frac{D}{I_3\sqrt{d(z)}},\qquad
+   \dot\varphi = \frac{N}{I_1(1-z^2)},\quad N = \lambda + (\alpha - z)I_3\omega_3 ,
+
+and the energy {eq}`eq-energy-euler` becomes
+
+.. math::
+
+   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]
+         = \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
+   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}
+      + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
+
+These are derived in :func:`ttlib.symbolic.separation` and checked against it
+in the tests.  At the poles :math:`z = \pm 1` the first bracket term is
+infinite unless :math:`N(\pm1) = 0`, i.e. unless
+:math:`D/\lambda = -\sqrt{d(\pm 1)}/(\alpha\mp 1)` (a vertical rotation is
+possible); there :math:`V(\pm1) = mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))`.
+
+Turning points, the nutation period and the whole motion follow by quadrature.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import quad
+from scipy.optimize import elementwise
+
+from .integrals import routh_d
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = [
+    "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "minimum_of_V", "turning_points",
+    "nutation_period", "precession_per_period", "state_from_integrals", "motion_from_integrals",
+    "Motion", "THETA_GRID",
+]
+
+_EPS = np.finfo(float).eps
+#: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
+RATIO_TOL = 1e-12
+#: turning points closer than this to a pole [rad] are reported as the pole
+POLE_SNAP = 1e-9
+
+
+def _grid() -> NDArray:
+    """θ grid for bracketing: uniform in the interior, geometric towards both poles."""
+    near = np.geomspace(1e-9, 0.02, 40)
+    mid = np.linspace(0.02, np.pi - 0.02, 241)
+    return np.unique(np.concatenate([near, mid, np.pi - near]))
+
+
+#: The θ grid used to bracket minima and turning points (rad).
+THETA_GRID: NDArray = _grid()
+
+
+def _finite(name: str, x: ArrayLike) -> NDArray:
+    arr = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
+
+    :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
+    (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
+    """
+    z = _check_z(z)
+    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
+
+
+def _check_z(z: ArrayLike) -> NDArray:
+    z = _finite("z", z)
+    if np.any(np.abs(z) > 1.0):
+        raise ValueError("z = cos(theta) must lie in [-1, 1]")
+    return z
+
+
+def _omega3(top: "TippeTop", z: NDArray, D: NDArray) -> NDArray:
+    return D / (top.I3 * np.sqrt(routh_d(top, z)))
+
+
+def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
+
+    Parameters
+    ----------
+    z : array_like
+        :math:`\cos\theta`, in [-1, 1].
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+
+    Returns
+    -------
+    ndarray
+        ``+inf`` at ``z = ±1`` unless ``D/lam`` is the vertical-rotation ratio
+        of that pole (to relative tolerance ``RATIO_TOL``), where the finite
+        limit is returned.
+    """
+    z = _check_z(z)
+    D = _finite("D", D)
+    lam = _finite("lam", lam)
+    z, D, lam = np.broadcast_arrays(z, D, lam)
+    out = _V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def _V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
+    """V without validation, from z and s2 = 1 - z² (given separately: near the poles
+    sin²θ is accurate where 1 - cos²θ is not), in the floating type of ``z``
+    (also ``numpy.longdouble``)."""
+    one = np.ones_like(z)
+    al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
+    beta, gamma = top.beta * one, top.gamma * one
+    A = al - z
+    d = gamma + beta * A**2 + beta * gamma * s2
+    w3 = D / (I3 * np.sqrt(d))
+    N = lam + A * I3 * w3
+    mR2 = top.m * top.R**2 * one
+    pole = s2 == 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = (mR2 * A**2 + I1) * N**2 / (I1**2 * s2)
+    on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * I3 * w3))
+    first = np.where(pole, np.where(on_ratio, 0.0, np.inf), first)
+    return top.mgR * one * (1.0 - al * z) + 0.5 * (
+        first + 2.0 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2)
+
+
+def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ [rad]; θ = 0, π map exactly to z = ±1."""
+    theta = _finite("theta", theta)
+    if np.any((theta < 0) | (theta > np.pi)):
+        raise ValueError("theta must lie in [0, pi]")
+    theta, D, lam = np.broadcast_arrays(theta, _finite("D", D), _finite("lam", lam))
+    z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
+    s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
+    out = _V_core(top, z, s2, D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def vertical_ratio(top: "TippeTop", pole: int) -> float:
+    r"""The ratio :math:`D/\lambda` of the vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
+
+    :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
+    rotation at θ = 0 has λ = 0 and the ratio is infinite.
+    """
+    if pole not in (1, -1):
+        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    denom = top.alpha - pole
+    if denom == 0.0:
+        return float(np.inf)
+    return float(-np.sqrt(routh_d(top, float(pole))) / denom)
+
+
+# ----------------------------------------------------------------------------- minimum
+def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    r"""V as a quadratic form in (λ, D): :math:`V = U(z) + a(z)\lambda^2 + b(z)\lambda D + c(z)D^2`.
+
+    With :math:`p = 1/(I_3\sqrt d)`, :math:`q = (\alpha - z)/\sqrt d`,
+    :math:`k_1 = (mR^2(\alpha-z)^2 + I_1)/(I_1^2(1-z^2))`, :math:`k_2 = 2mR^2(\alpha-z)p/I_1`,
+    :math:`k_3 = (mR^2(1-z^2) + I_3)p^2`:
+    :math:`U = mgR(1-\alpha z)`, :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`,
+    :math:`c = (k_1q^2 + k_2q + k_3)/2`.  Only for :math:`|z| < 1`.
+
+    Returns
+    -------
+    U, a, b, c : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)]
+    """
+    z = _check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
+    return _coefficients(top, z, (1.0 - z) * (1.0 + z))
+
+
+def _coefficients(top, z, s2):
+    d = top.gamma + top.beta * (top.alpha - z) ** 2 + top.beta * top.gamma * s2
+    A = top.alpha - z
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    q = A / np.sqrt(d)
+    k1 = (mR2 * A**2 + top.I1) / (top.I1**2 * s2)
+    k2 = 2.0 * mR2 * A * p / top.I1
+    k3 = (mR2 * s2 + top.I3) * p**2
+    return top.mgR * (1.0 - top.alpha * z), 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
+
+
+@lru_cache(maxsize=32)
+def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    return _coefficients(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
+
+
+def _V_on_grid(top, D, lam, grid):
+    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size)."""
+    D = np.asarray(D, float)[..., None]
+    lam = np.asarray(lam, float)[..., None]
+    U, a, b, c = _grid_coefficients(top)
+    inner = U + a * lam**2 + b * lam * D + c * D**2
+    north = V(top, 1.0, D, lam)
+    south = V(top, -1.0, D, lam)
+    return np.concatenate([north, inner, south], axis=-1)
+
+
+def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray, NDArray]:
+    r"""The global minimum of :math:`V(\cos\theta, D, \lambda)` over θ ∈ [0, π], vectorised.
+
+    The minimum is bracketed on :data:`THETA_GRID` and refined with
+    ``scipy.optimize.elementwise.find_minimum``.  On a vertical-rotation line
+    the minimum may sit at the pole itself.
+
+    Returns
+    -------
+    E_min : ndarray
+        [J]
+    theta_min : ndarray
+        [rad]
+    """
+    D = _finite("D", D)
+    lam = _finite("lam", lam)
+    D, lam = np.broadcast_arrays(D, lam)
+    shape = D.shape
+    Df, lf = D.ravel(), lam.ravel()
+    E_out = np.empty(Df.size)
+    th_out = np.empty(Df.size)
+    grid = np.concatenate([[0.0], THETA_GRID, [np.pi]])
+    for start in range(0, Df.size, 4096):
+        sl = slice(start, start + 4096)
+        Vg = _V_on_grid(top, Df[sl], lf[sl], grid)
+        k = np.argmin(Vg, axis=-1)
+        interior = (k > 0) & (k < grid.size - 1)
+        kk = np.clip(k, 1, grid.size - 2)
+        x1, x2, x3 = grid[kk - 1], grid[kk], grid[kk + 1]
+        # keep the bracket off the poles (V may be infinite there)
+        x1 = np.where(kk - 1 == 0, 0.5 * grid[1], x1)
+        x3 = np.where(kk + 1 == grid.size - 1, np.pi - 0.5 * (np.pi - grid[-2]), x3)
+        Dl, ll = Df[sl], lf[sl]
+        res = elementwise.find_minimum(lambda th, Dk, lk: V_theta(top, th, Dk, lk), (x1, x2, x3),
+                                       args=(Dl, ll), tolerances=dict(xatol=0.0, xrtol=4 * _EPS))
+        th = np.where(interior, res.x, grid[k])
+        Ev = np.where(interior, res.f_x, Vg[np.arange(k.size), k])
+        # the refined minimum can only improve on the grid
+        better = Ev <= Vg[np.arange(k.size), k]
+        E_out[sl] = np.where(better, Ev, Vg[np.arange(k.size), k])
+        th_out[sl] = np.where(better, th, grid[k])
+    E_out = E_out.reshape(shape)
+    th_out = th_out.reshape(shape)
+    return (E_out[()], th_out[()]) if E_out.ndim == 0 else (E_out, th_out)
+
+
+# ----------------------------------------------------------------------------- turning points
+def _check_energy(top, D, lam, E, theta0):
+    E_min, th_min = minimum_of_V(top, D, lam)
+    below = E < E_min - 1e-13 * np.maximum(np.abs(E_min), top.mgR)
+    if np.any(below):
+        i = np.flatnonzero(np.atleast_1d(below))[0]
+        e = np.atleast_1d(E)[i]
+        em = np.atleast_1d(E_min)[i]
+        raise ValueError(f"no motion has these integrals: E = {e:.12g} J is below the minimum of V, "
+                         f"{em:.12g} J (the energy of the precession with these D, lambda)")
+    if theta0 is None:
+        theta0 = th_min
+    else:
+        theta0 = _finite("theta0", theta0)
+        V0 = V_theta(top, theta0, D, lam)
+        if np.any(V0 > E + 1e-13 * np.maximum(np.abs(E), top.mgR)):
+            raise ValueError("theta0 is not in the allowed region V(cos theta0) <= E")
+    return theta0
+
+
+def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
+                   theta0: ArrayLike | None = None) -> tuple[NDArray, NDArray]:
+    r"""The latitudes :math:`\theta_1 \le \theta_2` between which the axis moves, vectorised.
+
+    They are the roots of :math:`V(\cos\theta, D, \lambda) = E` on either side
+    of the well that contains ``theta0`` (default: the global minimum of V),
+    bracketed on :data:`THETA_GRID` and refined with
+    ``scipy.optimize.elementwise.find_root`` to full precision.  If the motion
+    passes through a pole (possible only on a vertical-rotation line, where V
+    is finite there), or turns closer than ``POLE_SNAP`` = 1e-9 rad to it, the
+    turning point is reported as 0 or π.
+
+    Raises
+    ------
+    ValueError
+        If E is below the minimum of V (no motion has these integrals); the
+        message gives the minimum.
+    """
+    D, lam, E = np.broadcast_arrays(_finite("D", D), _finite("lam", lam), _finite("E", E))
+    theta0 = np.broadcast_to(_check_energy(top, D, lam, E, theta0), D.shape)
+    shape = D.shape
+    Df, lf, Ef, t0f = D.ravel(), lam.ravel(), E.ravel(), theta0.ravel()
+    th1 = np.empty(Df.size)
+    th2 = np.empty(Df.size)
+    grid = np.concatenate([[0.0], THETA_GRID, [np.pi]])
+    for start in range(0, Df.size, 4096):
+        sl = slice(start, start + 4096)
+        Dl, ll, El, tl = Df[sl], lf[sl], Ef[sl], t0f[sl]
+        f = El[:, None] - _V_on_grid(top, Dl, ll, grid)          # >= 0 where allowed
+        left = (f < 0) & (grid[None, :] < tl[:, None])
+        right = (f < 0) & (grid[None, :] > tl[:, None])
+        n = grid.size
+        jl = np.where(left.any(axis=1), n - 1 - np.argmax(left[:, ::-1], axis=1), -1)
+        jr = np.where(right.any(axis=1), np.argmax(right, axis=1), n)
+
+        def h(th, Dk, lk, Ek):
+            return Ek - V_theta(top, th, Dk, lk)
+
+        for side, j, out, pole_value in (("left", jl, th1, 0.0), ("right", jr, th2, np.pi)):
+            reaches_pole = (j < 0) | (j >= n)
+            jj = np.clip(j, 0, n - 1)
+            # the bracket ends at theta0, which is allowed (E - V >= 0 there)
+            if side == "left":
+                a, b = grid[jj], np.minimum(grid[np.minimum(jj + 1, n - 1)], tl)
+            else:
+                a, b = np.maximum(grid[np.maximum(jj - 1, 0)], tl), grid[jj]
+            # on the pole side the bracket end may be the pole itself, where V = +inf: step off it
+            a = np.where(a == 0.0, 1e-300, a)
+            b = np.where(b == np.pi, np.nextafter(np.pi, 0), b)
+            a = np.where(reaches_pole, 0.25, a)
+            b = np.where(reaches_pole, 0.5, b)
+            fa, fb = h(a, Dl, ll, El), h(b, Dl, ll, El)
+            ok = ~reaches_pole & (np.sign(fa) != np.sign(fb))
+            res = elementwise.find_root(h, (np.where(ok, a, 0.25), np.where(ok, b, 0.5)),
+                                        args=(np.where(ok, Dl, 0.0), np.where(ok, ll, 0.0),
+                                              np.where(ok, El, top.mgR * (1 - top.alpha * np.cos(0.375)))),
+                                        tolerances=dict(xatol=0.0, xrtol=2 * _EPS, fatol=0.0, frtol=0.0))
+            # no sign change: theta0 is itself (to rounding) the turning point
+            root = np.where(ok, res.x, np.where(np.abs(fa) <= np.abs(fb), a, b))
+            # closer than POLE_SNAP to a pole the axis passes (to this precision) through it
+            near = np.abs(root - pole_value) < POLE_SNAP
+            out[sl] = np.where(reaches_pole | near, pole_value, root)
+    th1 = th1.reshape(shape)
+    th2 = th2.reshape(shape)
+    return (th1[()], th2[()]) if th1.ndim == 0 else (th1, th2)
+
+
+# ----------------------------------------------------------------------------- quadratures
+def _rates(top, theta, D, lam):
+    """ω3, φ̇, ψ̇ as functions of θ on a motion with integrals D, λ."""
+    z = np.cos(theta)
+    w3 = _omega3(top, z, D)
+    N = lam + (top.alpha - z) * top.I3 * w3
+    phid = N / (top.I1 * np.sin(theta) ** 2)
+    return w3, phid, w3 - phid * z
+
+
+def _scalar_triple(D, lam, E):
+    vals = []
+    for name, x in (("D", D), ("lam", lam), ("E", E)):
+        x = np.asarray(x, dtype=float)
+        if x.ndim != 0 or not np.isfinite(x):
+            raise ValueError(f"{name} must be a finite scalar")
+        vals.append(float(x))
+    return vals
+
+
+def _half_period_integrand(top, D, lam, E, th1, th2):
+    r"""dt/du on the substitution θ = θc + Δ sin u, u ∈ (−π/2, π/2): √g Δ cos u / √(E − V).
+
+    E − V is evaluated in extended precision (``numpy.longdouble``): near the
+    turning points it is a small difference of nearly equal energies, and in
+    double precision its rounding error would limit the period to ~1e-10.
+    """
+    ld = np.longdouble
+    Dl, ll, El = ld(D), ld(lam), ld(E)
+
+    def gap_ld(th):
+        z = np.cos(th)
+        return El - _V_core(top, z, np.sin(th) ** 2, Dl * np.ones_like(z), ll * np.ones_like(z))
+
+    def refine(th):
+        # Newton steps in extended precision on E - V = 0 (the double root is off by ~1e-17 rad,
+        # which the trapezoidal nodes closest to the turning points would feel)
+        th = ld(th)
+        if th <= 0 or th >= ld(np.pi):
+            return th
+        step_fd = ld(1e-7) * max(th, ld(1e-3))
+        for _ in range(3):
+            f0 = gap_ld(np.asarray([th]))[0]
+            df = (gap_ld(np.asarray([th + step_fd]))[0] - gap_ld(np.asarray([th - step_fd]))[0]) / (2 * step_fd)
+            if df == 0:
+                break
+            th = th - f0 / df
+        return th
+
+    t1, t2 = refine(th1), refine(th2)
+    c = (t1 + t2) / 2
+    h = (t2 - t1) / 2
+
+    def dt_du(u):
+        u = np.asarray(u, dtype=ld)
+        th = np.clip(c + h * np.sin(u), ld(0), ld(np.pi))
+        z = np.cos(th)
+        gap = np.abs(gap_ld(th))
+        gz = 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1 - z**2) + top.gamma)
+        return np.asarray(np.sqrt(gz) * h * np.cos(u) / np.sqrt(gap), dtype=float)
+    return dt_du, float(c), float(h)
+
+
+def nutation_period(top: "TippeTop", D: float, lam: float, E: float,
+                    theta0: float | None = None) -> float:
+    r"""Period of θ(t) [s] by quadrature.
+
+    :math:`T = 2\int_{\theta_1}^{\theta_2}\sqrt{g(\cos\theta)/(E - V)}\,d\theta`, with
+    :math:`\theta = \tfrac12(\theta_1+\theta_2) + \tfrac12(\theta_2-\theta_1)\sin u`,
+    which removes the inverse-square-root singularities at both turning points:
+
+    .. math:: T = 2\int_{-\pi/2}^{\pi/2}\frac{\sqrt{g}\,\tfrac12(\theta_2-\theta_1)\cos u}{\sqrt{E - V}}\,du ,
+
+    a smooth integrand, computed with ``scipy.integrate.quad``.
+    """
+    D, lam, E = _scalar_triple(D, lam, E)
+    th1, th2 = turning_points(top, D, lam, E, theta0)
+    if th2 - th1 < 1e-7:
+        raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad: "
+                         "no nutation period is defined by this quadrature")
+    dt_du, _, _ = _half_period_integrand(top, D, lam, E, th1, th2)
+    val, _ = quad(dt_du, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+    return 2.0 * val
+
+
+def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
+                          theta0: float | None = None) -> tuple[float, float]:
+    r"""The advance of φ and of ψ over one nutation period [rad], by quadrature.
+
+    :math:`\Delta\varphi = 2\int_{\theta_1}^{\theta_2}\dot\varphi(\theta)\sqrt{g/(E-V)}\,d\theta`,
+    :math:`\Delta\psi = 2\int_{\theta_1}^{\theta_2}(\omega_3 - \dot\varphi\cos\theta)\sqrt{g/(E-V)}\,d\theta`,
+    with the substitution of :func:`nutation_period`.
+    """
+    D, lam, E = _scalar_triple(D, lam, E)
+    th1, th2 = turning_points(top, D, lam, E, theta0)
+    if th1 == 0.0 or th2 == np.pi:
+        raise ValueError("the motion passes through a pole, where phi is undefined: "
+                         "the advance of phi per period is not defined")
+    if th2 - th1 < 1e-7:
+        raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad")
+    dt_du, c, h = _half_period_integrand(top, D, lam, E, th1, th2)
+
+    def dphi(u):
+        return dt_du(u) * _rates(top, c + h * np.sin(u), D, lam)[1]
+
+    def dpsi(u):
+        return dt_du(u) * _rates(top, c + h * np.sin(u), D, lam)[2]
+    a, _ = quad(dphi, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+    b, _ = quad(dpsi, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+    return 2.0 * a, 2.0 * b
+
+
+def state_from_integrals(top: "TippeTop", D: float, lam: float, E: float, theta: float,
+                         sign: int = 1, phi: float = 0.0, psi: float = 0.0) -> NDArray:
+    r"""An Euler state with the integrals (D, λ, E) at inclination θ.
+
+    :math:`\omega_3 = D/(I_3\sqrt{d})`, :math:`\dot\varphi = (\lambda + (\alpha-\cos\theta)I_3\omega_3)/(I_1\sin^2\theta)`,
+    :math:`\dot\theta = \pm\sqrt{(E - V)/g}` with the sign ``sign``.
+
+    Raises
+    ------
+    ValueError
+        If θ is at a pole (the Euler state is singular there) or outside the
+        allowed region (V > E at θ).
+    """
+    D, lam, E = _scalar_triple(D, lam, E)
+    if sign not in (1, -1):
+        raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    theta = float(theta)
+    if not 0.0 < theta < np.pi:
+        raise ValueError("theta must lie strictly between 0 and pi (the Euler angles are singular at the poles)")
+    gap = E - V_theta(top, theta, D, lam)
+    if gap < -1e-13 * max(abs(E), top.mgR):
+        raise ValueError(f"no motion with these integrals reaches theta = {theta:.12g}: "
+                         f"V = {E - gap:.12g} J > E = {E:.12g} J")
+    w3, phid, _ = _rates(top, theta, D, lam)
+    thd = sign * np.sqrt(max(gap, 0.0) / g_coeff(top, np.cos(theta)))
+    return np.array([theta, phi, psi, thd, phid, w3])
+
+
+# ----------------------------------------------------------------------------- the whole motion
+@dataclass(frozen=True)
+class Motion:
+    """θ(t), φ(t), ψ(t) and the rates, from the integrals by quadrature (:func:`motion_from_integrals`)."""
+
+    t: NDArray
+    theta: NDArray
+    phi: NDArray
+    psi: NDArray
+    theta_dot: NDArray
+    phi_dot: NDArray
+    omega3: NDArray
+    period: float
+    theta1: float
+    theta2: float
+
+
+class _PeriodicSeries:
+    r"""Trigonometric interpolant of a smooth 2π-periodic function from M equispaced samples.
+
+    Samples at :math:`u_k = a + 2\pi k/M`; :math:`f(u) = c_0 + \sum_{n\ge1} 2\,\mathrm{Re}\,c_n e^{in(u-a)}`
+    (the Nyquist term halved).  ``antiderivative(u)`` is :math:`c_0 u + \sum 2\,\mathrm{Re}\,c_n e^{in(u-a)}/(in)`.
+    """
+
+    def __init__(self, samples: NDArray, a: float):
+        M = samples.size
+        c = np.fft.rfft(samples) / M
+        self.mean = float(c[0].real)
+        ck = c[1:].copy()
+        if M % 2 == 0:
+            ck[-1] *= 0.5
+        self.n = np.arange(1, c.size)
+        self.c = 2.0 * ck
+        self.a = a
+        self.tail = float(np.abs(c[-8:]).max() / max(np.abs(c).max(), 1e-300))
+
+    def _sum(self, u: NDArray, coef: NDArray) -> NDArray:
+        u = np.asarray(u, float)
+        flat = u.ravel()
+        out = np.empty(flat.size)
+        chunk = max(1, 2_000_000 // max(self.n.size, 1))
+        for i in range(0, flat.size, chunk):
+            e = np.exp(1j * np.multiply.outer(flat[i:i + chunk] - self.a, self.n))
+            out[i:i + chunk] = (e @ coef).real
+        return out.reshape(u.shape)
+
+    def __call__(self, u):
+        return self.mean + self._sum(u, self.c)
+
+    def antiderivative(self, u):
+        return self.mean * np.asarray(u, float) + self._sum(u, self.c / (1j * self.n))
+
+
+def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: ArrayLike,
+                          theta0: float | None = None, sign: int = 1, phi0: float = 0.0,
+                          psi0: float = 0.0) -> Motion:
+    r"""The whole motion with integrals (D, λ, E) by quadrature.
+
+    On the substitution :math:`\theta = \theta_c + \Delta\sin u` (
+    :math:`\theta_c = (\theta_1+\theta_2)/2`, :math:`\Delta = (\theta_2-\theta_1)/2`) the
+    motion is a monotone :math:`u(t)` with :math:`dt/du = \sqrt{g}\,\Delta|\cos u|/\sqrt{E-V}`,
+    a smooth :math:`2\pi`-periodic function of u (one period of u is one nutation
+    period).  Its antiderivative, and those of :math:`\dot\varphi\,dt/du` and
+    :math:`\dot\psi\,dt/du`, are computed from their Fourier series (the
+    trapezoidal rule, spectrally accurate for smooth periodic integrands);
+    :math:`u(t)` is then found by Newton's method.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s] after the initial state.
+    theta0 : float, optional
+        Initial inclination, in the allowed region (default: θ1).
+    sign : {+1, -1}
+        Sign of the initial θ̇.
+    phi0, psi0 : float
+        Initial azimuth and spin angle [rad].
+    """
+    D, lam, E = _scalar_triple(D, lam, E)
+    t = _finite("t", t)
+    th1, th2 = turning_points(top, D, lam, E, theta0)
+    if th1 == 0.0 or th2 == np.pi:
+        raise ValueError("the motion passes through a pole; reconstruct it with simulate() instead")
+    if th2 - th1 < 1e-7:
+        raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad")
+    dt_du, c, h = _half_period_integrand(top, D, lam, E, th1, th2)
+
+    def rates_u(u):
+        th = c + h * np.sin(u)
+        w3, phid, psid = _rates(top, th, D, lam)
+        return th, w3, phid, psid
+
+    M = 128
+    while True:
+        a = -np.pi / 2 + np.pi / M          # half a step off the turning points
+        u = a + 2 * np.pi * np.arange(M) / M
+        w = np.abs(dt_du(u))
+        _, _, phid, psid = rates_u(u)
+        series = [_PeriodicSeries(x, a) for x in (w, w * phid, w * psid)]
+        # stop at the rounding floor of E - V near the turning points (~1e-13)
+        if max(sr.tail for sr in series) < 1e-12 or M >= 2**14:
+            break
+        M *= 2
+    ft, fp, fs = series
+    T = 2 * np.pi * ft.mean
+
+    if theta0 is None:
+        u0 = -np.pi / 2 if sign > 0 else np.pi / 2
+    else:
+        s = np.clip((float(theta0) - c) / h, -1.0, 1.0)
+        u0 = np.arcsin(s) if sign > 0 else np.pi - np.arcsin(s)
+    target = t + ft.antiderivative(u0)
+    uu = u0 + 2 * np.pi * t / T             # initial guess
+    for _ in range(60):
+        step = (ft.antiderivative(uu) - target) / ft(uu)
+        uu = uu - step
+        if np.abs(step).max(initial=0.0) < 4 * _EPS * (1 + np.abs(uu).max(initial=0.0)):
+            break
+    th, w3, phid, psid = rates_u(uu)
+    phi = phi0 + fp.antiderivative(uu) - fp.antiderivative(u0)
+    psi = psi0 + fs.antiderivative(uu) - fs.antiderivative(u0)
+    thd = h * np.cos(uu) / ft(uu)
+    return Motion(t=t, theta=th, phi=phi, psi=psi, theta_dot=thd, phi_dot=phid, omega3=w3,
+                  period=float(T), theta1=float(th1), theta2=float(th2))
