@@ -1,0 +1,13 @@
+# Table of contents (https://jupyterbook.org/en/stable/structure/toc.html)
+format: jb-book
+root: book/intro
+parts:
+  - caption: Chapters
+    numbered: true
+    chapters:
+      - file: book/01_vector_equations
+      - file: book/02_coordinate_form
+      - file: book/03_integrals
+  - caption: Back matter
+    chapters:
+      - file: book/references

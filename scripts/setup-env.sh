@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Prepare everything the book and the tests need, idempotently:
+#   1. .venv/ (created with python3 if missing) with the exact pins of
+#      requirements.txt and ttlib installed editable from src/;
+#   2. MathJax 3.2.2 (from the npm registry, integrity-checked) in
+#      _vendor/mathjax/, which Sphinx copies to _build/html/mathjax/.
+# A second run only compares two stamp files and does nothing else.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+
+PYTHON="${PYTHON:-python3}"
+VENV="$ROOT/.venv"
+
+MATHJAX_VERSION="3.2.2"
+# dist.integrity of mathjax@3.2.2 as published on the npm registry
+MATHJAX_INTEGRITY="sha512-Bt+SSVU8eBG27zChVewOicYs7Xsdt40qm4+UpHyX7k0/O9NliPc+x77k1/FEsPsjKPZGJvtRZM1vO+geW0OhGw=="
+MATHJAX_DEST="$ROOT/_vendor/mathjax"
+MATHJAX_STAMP="$ROOT/_vendor/.mathjax.stamp"   # kept out of the HTML by exclude_patterns
+MATHJAX_CACHE="${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/ttlib-book"
+
+log() { printf '[setup-env] %s\n' "$*"; }
+
+# ---------------------------------------------------------------- 1. venv
+if [[ ! -x "$VENV/bin/python" ]]; then
+    log "creating $VENV with $($PYTHON --version 2>&1)"
+    "$PYTHON" -m venv "$VENV"
+fi
+
+hash_inputs() {
+    # Everything that changes what pip must install.
+    cat requirements.txt pyproject.toml | "$VENV/bin/python" -c \
+        'import hashlib,sys; print(hashlib.sha256(sys.stdin.buffer.read()).hexdigest())'
+}
+
+PIP_STAMP="$VENV/.ttlib-book-requirements.sha256"
+want="$(hash_inputs)"
+have="$(cat "$PIP_STAMP" 2>/dev/null || true)"
+
+# The editable install must point at *this* checkout (a copied venv would not).
+editable_ok() {
+    "$VENV/bin/python" - "$ROOT" <<'EOF' 2>/dev/null
+import importlib.util, os, sys
+spec = importlib.util.find_spec("ttlib")   # locates the package without importing it
+root = os.path.realpath(sys.argv[1])
+ok = spec is not None and spec.origin and \
+    os.path.realpath(spec.origin).startswith(os.path.join(root, "src") + os.sep)
+sys.exit(0 if ok else 1)
+EOF
+}
+
+if [[ "$want" != "$have" ]] || ! editable_ok; then
+    log "installing requirements.txt into .venv"
+    export PIP_DISABLE_PIP_VERSION_CHECK=1
+    "$VENV/bin/python" -m pip install --quiet --no-input -r requirements.txt
+    log "installing ttlib (editable, --no-deps)"
+    "$VENV/bin/python" -m pip install --quiet --no-input --no-deps -e .
+    editable_ok || { log "ERROR: ttlib does not import from $ROOT/src"; exit 1; }
+    echo "$want" > "$PIP_STAMP"
+else
+    log ".venv up to date (requirements.txt unchanged)"
+fi
+
+# ------------------------------------------------------------- 2. MathJax
+if [[ -f "$MATHJAX_DEST/tex-chtml.js" && "$(cat "$MATHJAX_STAMP" 2>/dev/null || true)" == "mathjax@$MATHJAX_VERSION $MATHJAX_INTEGRITY" ]]; then
+    log "MathJax $MATHJAX_VERSION already in _vendor/mathjax"
+else
+    command -v npm >/dev/null || { log "ERROR: npm is needed to fetch MathJax (apt-get install npm)"; exit 1; }
+    mkdir -p "$MATHJAX_CACHE"
+    tgz="$MATHJAX_CACHE/mathjax-$MATHJAX_VERSION.tgz"
+    check_tgz() {
+        [[ -f "$1" ]] && [[ "$("$VENV/bin/python" -c '
+import base64, hashlib, sys
+print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()).digest()).decode())
+' "$1")" == "$MATHJAX_INTEGRITY" ]]
+    }
+    if ! check_tgz "$tgz"; then
+        log "fetching mathjax@$MATHJAX_VERSION from the npm registry"
+        tmp="$(mktemp -d)"
+        (cd "$tmp" && npm pack "mathjax@$MATHJAX_VERSION" --silent >/dev/null)
+        check_tgz "$tmp/mathjax-$MATHJAX_VERSION.tgz" \
+            || { log "ERROR: integrity mismatch for mathjax-$MATHJAX_VERSION.tgz"; rm -rf "$tmp"; exit 1; }
+        mv "$tmp/mathjax-$MATHJAX_VERSION.tgz" "$tgz"
+        rm -rf "$tmp"
+    fi
+    log "unpacking MathJax $MATHJAX_VERSION es5/ into _vendor/mathjax"
+    tmp="$(mktemp -d)"
+    tar -xzf "$tgz" -C "$tmp" package/es5 package/LICENSE
+    rm -rf "$MATHJAX_DEST"
+    mkdir -p "$(dirname "$MATHJAX_DEST")"
+    cp -r "$tmp/package/es5" "$MATHJAX_DEST"
+    cp "$tmp/package/LICENSE" "$MATHJAX_DEST/LICENSE"
+    rm -rf "$tmp"
+    echo "mathjax@$MATHJAX_VERSION $MATHJAX_INTEGRITY" > "$MATHJAX_STAMP"
+fi

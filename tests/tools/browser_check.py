@@ -1,0 +1,473 @@
+#!/usr/bin/env python3
+"""Check a built static HTML site in a real (headless) browser.
+
+Usage::
+
+    .venv/bin/python tests/tools/browser_check.py _build/html
+
+The folder is served by Python's http.server on 127.0.0.1 (a random free port,
+in a thread) and every ``.html`` page under it is opened in Debian's
+``/usr/bin/chromium``, driven by Selenium through ``/usr/bin/chromedriver``
+(never Selenium Manager, which would try to download a driver).  A page fails on
+
+``math``      an element of class ``math`` without an ``mjx-container`` after
+              ``MathJax.startup.promise`` resolved, any ``mjx-merror`` (a TeX
+              error such as an undefined ``\\mathbbm``), or math on a page where
+              MathJax did not load;
+``image``     an ``<img>`` that did not load (``naturalWidth == 0``), or an
+              ``<iframe>``/``<object>``/``<embed>`` whose target is missing;
+``link``      an internal ``<a href>`` whose target file is not in the build,
+              or whose ``#anchor`` is no ``id`` (nor ``<a name>``) in the
+              rendered DOM of the target page;
+``network``   a request (``Network.requestWillBeSent`` in the performance log)
+              to anything but ``http://127.0.0.1:<port>/`` (``data:``,
+              ``blob:`` and ``about:`` are fine);
+``console``   a console message of level SEVERE.
+
+Nothing can leave the machine while checking: Chromium is pointed at a dead
+proxy on 127.0.0.1 and resolves no host name, so an external request is
+recorded (and reported) but never sent.
+
+Also importable: ``check_site(folder)`` returns a :class:`Report`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import http.server
+import json
+import os
+import posixpath
+import re
+import shutil
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import quote, unquote, urljoin, urlsplit
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMEDRIVER = "/usr/bin/chromedriver"
+
+CATEGORIES = ("math", "image", "link", "network", "console", "load")
+
+
+@dataclass
+class Failure:
+    category: str
+    message: str
+
+    def __str__(self) -> str:
+        return f"[{self.category}] {self.message}"
+
+
+@dataclass
+class PageResult:
+    page: str  # path relative to the site root, with "/" separators
+    failures: list[Failure] = field(default_factory=list)
+    math_count: int = 0
+    img_count: int = 0
+    link_count: int = 0
+    request_count: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+
+@dataclass
+class Report:
+    root: Path
+    pages: dict[str, PageResult]
+
+    @property
+    def ok(self) -> bool:
+        return all(p.ok for p in self.pages.values())
+
+    def failures(self, page: str | None = None, category: str | None = None) -> list[Failure]:
+        pages = [self.pages[page]] if page is not None else list(self.pages.values())
+        return [f for p in pages for f in p.failures if category is None or f.category == category]
+
+    def format(self) -> str:
+        lines = [f"Browser check of {self.root} ({len(self.pages)} pages)"]
+        for name in sorted(self.pages):
+            p = self.pages[name]
+            status = "ok  " if p.ok else "FAIL"
+            lines.append(
+                f"  {status} {name}  (math: {p.math_count}, img: {p.img_count}, "
+                f"links: {p.link_count}, requests: {p.request_count})"
+            )
+            for f in p.failures:
+                lines.append(f"         {f}")
+        bad = sum(not p.ok for p in self.pages.values())
+        n_fail = sum(len(p.failures) for p in self.pages.values())
+        if bad:
+            lines.append(f"browser check FAILED: {bad} of {len(self.pages)} pages, {n_fail} problems")
+        else:
+            lines.append(f"browser check passed: {len(self.pages)} pages, no problems")
+        return "\n".join(lines)
+
+
+# --------------------------------------------------------------------- server
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, format, *args):  # noqa: A002 - signature of the base class
+        pass
+
+
+class _Server:
+    """http.server on 127.0.0.1, random free port, serving ``root`` in a thread."""
+
+    def __init__(self, root: Path):
+        handler = functools.partial(_QuietHandler, directory=str(root))
+        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        self.httpd.daemon_threads = True
+        self.port = self.httpd.server_address[1]
+        self.base = f"http://127.0.0.1:{self.port}/"
+        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+
+    def __enter__(self) -> "_Server":
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.httpd.shutdown()
+        self.httpd.server_close()
+        self.thread.join(timeout=10)
+
+
+# -------------------------------------------------------------------- browser
+def _require_browser(chromium: str, chromedriver: str) -> None:
+    missing = [p for p in (chromium, chromedriver) if not (os.path.isfile(p) and os.access(p, os.X_OK))]
+    if missing:
+        raise RuntimeError(
+            f"{' and '.join(missing)} not found. The browser check uses Debian's chromium "
+            "and chromium-driver packages: run `bash scripts/run-tests.sh`, which installs "
+            "them (apt-get install chromium chromium-driver)."
+        )
+
+
+def _start_driver(chromium: str, chromedriver: str, profile_dir: str):
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = chromium
+    for arg in (
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--disable-dev-shm-usage",
+        f"--user-data-dir={profile_dir}",
+        "--window-size=1280,1024",
+        # Belt and braces: nothing may leave the machine.  Non-loopback traffic
+        # goes to a proxy on 127.0.0.1 where nothing listens (loopback itself
+        # always bypasses proxies), and no host name resolves.  Requests still
+        # appear in the performance log, which is what the check reports.
+        "--proxy-server=http://127.0.0.1:9",
+        "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1",
+    ):
+        opts.add_argument(arg)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL", "performance": "ALL"})
+    service = Service(executable_path=chromedriver)
+    driver = webdriver.Chrome(service=service, options=opts)
+    driver.set_page_load_timeout(120)
+    driver.set_script_timeout(120)
+    return driver
+
+
+# Waits for MathJax (if any) and makes lazy images load; returns a summary.
+_JS_SETTLE = r"""
+const done = arguments[arguments.length - 1];
+(async () => {
+  const out = {hasMath: document.querySelector('.math') !== null,
+               mathjaxLoaded: false, mathjaxError: null};
+  const MJ = window.MathJax;
+  if (MJ && MJ.startup && MJ.startup.promise) {
+    out.mathjaxLoaded = true;
+    try { await MJ.startup.promise; } catch (e) { out.mathjaxError = String(e); }
+  }
+  const imgs = Array.from(document.images);
+  await Promise.all(imgs.map(img => {
+    if (img.loading === 'lazy') img.loading = 'eager';
+    if (img.complete) return Promise.resolve();
+    return new Promise(res => {
+      img.addEventListener('load', res, {once: true});
+      img.addEventListener('error', res, {once: true});
+      setTimeout(res, 30000);
+    });
+  }));
+  return out;
+})().then(done, e => done({error: String(e)}));
+"""
+
+# Collects everything the checks need from the rendered DOM.
+_JS_COLLECT = r"""
+const snip = (el) => (el.outerHTML || '').replace(/\s+/g, ' ').slice(0, 160);
+const maths = Array.from(document.querySelectorAll('.math'));
+return {
+  mathCount: maths.length,
+  untypeset: maths.filter(e => !e.querySelector('mjx-container')).map(snip),
+  merrors: Array.from(document.querySelectorAll('mjx-merror')).map(e => {
+    const msg = (e.getAttribute('data-mjx-error') || e.textContent || '').slice(0, 200);
+    // the TeX source, from MathJax's list of the typeset expressions
+    let tex = '';
+    const box = e.closest('mjx-container');
+    try {
+      for (const item of window.MathJax.startup.document.math) {
+        if (item.typesetRoot === box) { tex = String(item.math).slice(0, 200); break; }
+      }
+    } catch (err) {}
+    return tex ? `${msg} in ${JSON.stringify(tex)}` : msg;
+  }),
+  imgs: Array.from(document.images).map(i => ({src: i.currentSrc || i.src, raw: i.getAttribute('src'),
+                                               ok: i.complete && i.naturalWidth > 0})),
+  embeds: Array.from(document.querySelectorAll('iframe[src], object[data], embed[src]')).map(e => ({
+    tag: e.tagName.toLowerCase(),
+    raw: e.getAttribute(e.tagName.toLowerCase() === 'object' ? 'data' : 'src'),
+    url: e.tagName.toLowerCase() === 'object' ? e.data : e.src})),
+  links: Array.from(document.querySelectorAll('a[href]')).map(a => ({raw: a.getAttribute('href'), url: a.href})),
+  declaresIcon: document.querySelector('link[rel~="icon"]') !== null,
+  ids: Array.from(document.querySelectorAll('[id]')).map(e => e.id)
+        .concat(Array.from(document.querySelectorAll('a[name]')).map(e => e.getAttribute('name'))),
+};
+"""
+
+
+def _local_target(url: str, base: str, root: Path) -> tuple[Path, str] | None:
+    """(file in the site, fragment) for a same-origin URL, else None."""
+    if not url.startswith(base):
+        return None
+    parts = urlsplit(url)
+    rel = unquote(parts.path).lstrip("/")
+    norm = posixpath.normpath(rel) if rel else ""
+    if norm.startswith(".."):
+        norm = ""
+    target = root / norm if norm not in ("", ".") else root
+    if rel.endswith("/") or target.is_dir():
+        target = target / "index.html"
+    return target, unquote(parts.fragment)
+
+
+# Folders whose .html files are not pages of the site: Sphinx themes copy their
+# Jinja macro files (e.g. _static/webpack-macros.html, full of unrendered
+# "{{ pathto(...) }}") into _static/, and _sources/ holds copies of sources.
+NOT_PAGES = ("_static", "_sources")
+
+
+def find_pages(root: Path) -> list[Path]:
+    """Every .html page of the site under ``root``."""
+    return sorted(p for p in root.rglob("*.html") if p.relative_to(root).parts[0] not in NOT_PAGES)
+
+
+def _page_name(path: Path, root: Path) -> str:
+    return path.relative_to(root).as_posix()
+
+
+def _is_allowed_request(url: str, base: str) -> bool:
+    return url.startswith(base) or url.split(":", 1)[0].lower() in ("data", "blob", "about")
+
+
+def check_site(
+    root: str | os.PathLike,
+    *,
+    chromium: str = CHROMIUM,
+    chromedriver: str = CHROMEDRIVER,
+    pages: list[str] | None = None,
+) -> Report:
+    """Open every .html page under ``root`` (or only ``pages``) and check it."""
+    root = Path(root).resolve()
+    if not root.is_dir():
+        raise FileNotFoundError(f"{root} is not a folder (was the book built?)")
+    _require_browser(chromium, chromedriver)
+    html_files = find_pages(root) if pages is None else [root / p for p in pages]
+    if not html_files:
+        raise FileNotFoundError(f"no .html pages under {root}")
+
+    results: dict[str, PageResult] = {}
+    ids: dict[Path, set[str]] = {}
+    pending_anchors: list[tuple[str, str, Path, str]] = []  # page, href, target, fragment
+
+    profile = tempfile.mkdtemp(prefix="browser-check-profile-")
+    driver = None
+    try:
+        with _Server(root) as server:
+            base = server.base
+            driver = _start_driver(chromium, chromedriver, profile)
+            # Forget what the browser logged before the first page (its start page).
+            driver.get("about:blank")
+            driver.get_log("browser")
+            driver.get_log("performance")
+            for path in html_files:
+                name = _page_name(path, root)
+                res = results[name] = PageResult(name)
+                url = base + "/".join(map(_quote_segment, name.split("/")))
+                try:
+                    _check_page(driver, url, base, root, path, res, ids, pending_anchors)
+                except Exception as exc:  # a page that cannot even be checked fails
+                    res.failures.append(Failure("load", f"could not check {url}: {exc!r}"))
+                    try:  # drop logs of the broken page
+                        driver.get_log("browser")
+                        driver.get_log("performance")
+                    except Exception:
+                        pass
+    finally:
+        if driver is not None:
+            try:
+                driver.quit()
+            except Exception:
+                pass
+        shutil.rmtree(profile, ignore_errors=True)
+
+    for page, href, target, frag in pending_anchors:
+        if target not in ids:  # a page not visited (pages= given): read it now is not possible
+            continue
+        if frag not in ids[target] and frag.lower() != "top":
+            results[page].failures.append(
+                Failure("link", f"broken anchor: {href!r} -> no id {frag!r} in {_page_name(target, root)}")
+            )
+    return Report(root, results)
+
+
+def _quote_segment(s: str) -> str:
+    return quote(s)
+
+
+_META_REFRESH = re.compile(
+    r"""<meta\s[^>]*http-equiv\s*=\s*["']?refresh["']?[^>]*content\s*=\s*["']\s*\d+\s*;\s*url\s*=\s*([^"'>]+)""",
+    re.IGNORECASE,
+)
+
+
+def _wait_ready(driver, res, seconds=60) -> None:
+    deadline = time.monotonic() + seconds
+    while True:
+        try:
+            if driver.execute_script("return document.readyState") == "complete":
+                return
+        except Exception:  # navigating: no document to ask yet
+            pass
+        if time.monotonic() > deadline:
+            res.failures.append(Failure("load", "document.readyState never became 'complete'"))
+            return
+        time.sleep(0.05)
+
+
+def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> None:
+    # A pure redirect page (Jupyter Book's root index.html): its target must
+    # exist; the browser then follows it and the checks run on the target.
+    m = _META_REFRESH.search(path.read_text(errors="replace")[:4096])
+    driver.get(url)
+    if m:
+        target_url = urljoin(url, m.group(1).strip())
+        tgt = _local_target(target_url, base, root)
+        if tgt is None or not tgt[0].is_file():
+            res.failures.append(Failure("link", f"redirect to a missing page: {m.group(1).strip()!r}"))
+        else:
+            deadline = time.monotonic() + 10
+            while driver.current_url.split("#")[0] == url and time.monotonic() < deadline:
+                time.sleep(0.05)
+    _wait_ready(driver, res)
+
+    settle = driver.execute_async_script(_JS_SETTLE)
+    if settle.get("error"):
+        res.failures.append(Failure("load", f"page script failed: {settle['error']}"))
+    info = driver.execute_script(_JS_COLLECT)
+    # let late requests (fonts, autoloaded MathJax extensions, ...) show up in the logs
+    time.sleep(0.3)
+
+    # (a) math
+    res.math_count = info["mathCount"]
+    if settle.get("hasMath") and not settle.get("mathjaxLoaded"):
+        res.failures.append(Failure("math", "page has math but MathJax is not loaded (window.MathJax.startup missing)"))
+    if settle.get("mathjaxError"):
+        res.failures.append(Failure("math", f"MathJax.startup.promise rejected: {settle['mathjaxError']}"))
+    for snippet in info["untypeset"]:
+        res.failures.append(Failure("math", f"not typeset by MathJax: {snippet}"))
+    for msg in info["merrors"]:
+        res.failures.append(Failure("math", f"MathJax error (mjx-merror): {msg}"))
+
+    # (b) images and embedded documents
+    res.img_count = len(info["imgs"])
+    for img in info["imgs"]:
+        if not img["ok"]:
+            res.failures.append(Failure("image", f"image did not load: {img['raw']!r} ({img['src']})"))
+    for emb in info["embeds"]:
+        tgt = _local_target(emb["url"], base, root)
+        if tgt is None:
+            res.failures.append(Failure("image", f"<{emb['tag']}> points outside the site: {emb['raw']!r}"))
+        elif not tgt[0].is_file():
+            res.failures.append(Failure("image", f"<{emb['tag']}> target missing: {emb['raw']!r}"))
+
+    # (c) internal links
+    ids[path] = set(info["ids"])
+    res.link_count = len(info["links"])
+    for link in info["links"]:
+        raw, absu = link["raw"], link["url"]
+        scheme = urlsplit(absu).scheme.lower()
+        if scheme not in ("http", "https"):
+            continue  # mailto:, javascript:, data:, ...
+        tgt = _local_target(absu, base, root)
+        if tgt is None:
+            continue  # external link: not a request, not checked here
+        target, frag = tgt
+        if not target.is_file():
+            res.failures.append(Failure("link", f"broken link: {raw!r} -> {_page_name_safe(target, root)} does not exist"))
+            continue
+        if frag and target.suffix == ".html":
+            pending_anchors.append((res.page, raw, target, frag))
+
+    # (d) network, (e) console
+    for entry in driver.get_log("performance"):
+        try:
+            msg = json.loads(entry["message"])["message"]
+        except (KeyError, ValueError):
+            continue
+        if msg.get("method") != "Network.requestWillBeSent":
+            continue
+        req_url = msg.get("params", {}).get("request", {}).get("url", "")
+        res.request_count += 1
+        if not _is_allowed_request(req_url, base):
+            res.failures.append(Failure("network", f"request outside the local server: {req_url}"))
+    for entry in driver.get_log("browser"):
+        if entry.get("level") != "SEVERE":
+            continue
+        message = entry.get("message", "")
+        # Chromium asks every new origin for /favicon.ico by itself when a page
+        # declares no icon; that 404 is the browser's, not the page's.
+        if message.startswith(base + "favicon.ico ") and not info.get("declaresIcon"):
+            continue
+        res.failures.append(Failure("console", f"SEVERE: {message[:300]}"))
+
+
+def _page_name_safe(target: Path, root: Path) -> str:
+    try:
+        return _page_name(target, root)
+    except ValueError:
+        return str(target)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("site", nargs="?", default="_build/html", help="built HTML folder (default: _build/html)")
+    ap.add_argument("--chromium", default=CHROMIUM)
+    ap.add_argument("--chromedriver", default=CHROMEDRIVER)
+    args = ap.parse_args(argv)
+    try:
+        report = check_site(args.site, chromium=args.chromium, chromedriver=args.chromedriver)
+    except (RuntimeError, FileNotFoundError) as exc:
+        print(f"browser check FAILED: {exc}", file=sys.stderr)
+        return 2
+    print(report.format())
+    return 0 if report.ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
