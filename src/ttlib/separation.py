@@ -44,7 +44,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "minimum_of_V", "turning_points",
     "nutation_period", "precession_per_period", "state_from_integrals", "motion_from_integrals",
-    "Motion", "THETA_GRID",
+    "Motion", "THETA_GRID", "rates",
 ]
 
 _EPS = np.finfo(float).eps
@@ -348,6 +348,15 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
 
 
 # ----------------------------------------------------------------------------- quadratures
+def rates(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+    r"""ω3, φ̇, ψ̇ [rad/s] at inclination θ on a motion with integrals D, λ (vectorised).
+
+    :math:`\omega_3 = D/(I_3\sqrt d)`, :math:`\dot\varphi = (\lambda + (\alpha-\cos\theta)I_3\omega_3)/(I_1\sin^2\theta)`,
+    :math:`\dot\psi = \omega_3 - \dot\varphi\cos\theta`.
+    """
+    return _rates(top, np.asarray(theta, float), np.asarray(D, float), np.asarray(lam, float))
+
+
 def _rates(top, theta, D, lam):
     """ω3, φ̇, ψ̇ as functions of θ on a motion with integrals D, λ."""
     z = np.cos(theta)
