@@ -8,6 +8,8 @@ parts:
       - file: book/01_vector_equations
       - file: book/02_coordinate_form
       - file: book/03_integrals
+      - file: book/04_separation
+      - file: book/05_lagrange_top
   - caption: Back matter
     chapters:
       - file: book/references

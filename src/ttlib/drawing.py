@@ -89,6 +89,8 @@ def draw_axis_path(ax, e3: ArrayLike, *, color: str = "C0", sphere: bool = True,
                           color="0.85", lw=0.4)
         ax.scatter([0, 0], [0, 0], [1, -1], color="k", s=8)
     ax.plot(e3[:, 0], e3[:, 1], e3[:, 2], color=color, **kwargs)
+    if np.ptp(e3, axis=0).max() < 1e-6:      # a stationary axis (vertical rotation): mark the point
+        ax.scatter(*e3[-1], color=color, s=30)
     ax.set_box_aspect((1, 1, 1))
     ax.set_xlim(-1, 1)
     ax.set_ylim(-1, 1)

@@ -35,7 +35,7 @@ if TYPE_CHECKING:  # pragma: no cover
     pass
 
 __all__ = ["shrunk_top", "lagrange_counterpart", "lagrange_integrals",
-           "peg_top", "peg_counterpart", "peg_integrals", "convergence_order"]
+           "peg_top", "peg_counterpart", "peg_integrals", "convergence_order", "limit_errors"]
 
 
 def _eps(eps: float) -> float:
@@ -106,3 +106,36 @@ def convergence_order(h: ArrayLike, err: ArrayLike) -> float:
     if np.any(h <= 0) or np.any(err <= 0):
         raise ValueError("h and err must be positive")
     return float(np.polyfit(np.log(h), np.log(err), 1)[0])
+
+
+def limit_errors(top: TippeTop, y0: ArrayLike, t: ArrayLike, eps: ArrayLike,
+                 kind: str = "small-sphere") -> tuple[NDArray, NDArray]:
+    r"""Largest deviation of the rolling top from its Lagrange limit, for a sequence of ε.
+
+    For each ε the scaled rolling top (:func:`shrunk_top` or :func:`peg_top`) is
+    simulated from the Euler state ``y0`` over the times ``t`` and compared with
+    the exact solution of the limiting Lagrange top: the error is the largest
+    of :math:`|\Delta\theta|`, :math:`|\Delta\varphi|`, :math:`|\Delta\psi|` [rad].
+
+    Returns
+    -------
+    h : ndarray
+        β of each scaled top (small-sphere limit) or its R [m] (peg limit).
+    err : ndarray
+        The errors [rad].
+    """
+    if kind == "small-sphere":
+        scale, counterpart, h_of = shrunk_top, lagrange_counterpart(top), (lambda tt: tt.beta)
+    elif kind == "peg":
+        scale, counterpart, h_of = peg_top, peg_counterpart(top), (lambda tt: tt.R)
+    else:
+        raise ValueError(f"kind must be 'small-sphere' or 'peg', got {kind!r}")
+    exact = counterpart.exact_motion(np.asarray(y0, float), np.asarray(t, float))
+    h, err = [], []
+    for e in np.atleast_1d(eps):
+        scaled = scale(top, e)
+        traj = scaled.simulate(y0, t)
+        h.append(h_of(scaled))
+        err.append(max(np.abs(traj.theta - exact.theta).max(), np.abs(traj.phi - exact.phi).max(),
+                       np.abs(traj.psi - exact.psi).max()))
+    return np.array(h), np.array(err)
