@@ -246,15 +246,20 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
         # keep the bracket off the poles (V may be infinite there)
         x1 = np.where(kk - 1 == 0, 0.5 * grid[1], x1)
         x3 = np.where(kk + 1 == grid.size - 1, np.pi - 0.5 * (np.pi - grid[-2]), x3)
-        Dl, ll = Df[sl], lf[sl]
-        res = elementwise.find_minimum(lambda th, Dk, lk: V_theta(top, th, Dk, lk), (x1, x2, x3),
-                                       args=(Dl, ll), tolerances=dict(xatol=0.0, xrtol=4 * _EPS))
-        th = np.where(interior, res.x, grid[k])
-        Ev = np.where(interior, res.f_x, Vg[np.arange(k.size), k])
-        # the refined minimum can only improve on the grid
-        better = Ev <= Vg[np.arange(k.size), k]
-        E_out[sl] = np.where(better, Ev, Vg[np.arange(k.size), k])
-        th_out[sl] = np.where(better, th, grid[k])
+        rows = np.arange(k.size)
+        th = grid[k].copy()
+        Ev = Vg[rows, k].copy()
+        idx = np.flatnonzero(interior)
+        if idx.size:
+            res = elementwise.find_minimum(lambda x, Dk, lk: V_theta(top, x, Dk, lk),
+                                           (x1[idx], x2[idx], x3[idx]), args=(Df[sl][idx], lf[sl][idx]),
+                                           tolerances=dict(xatol=0.0, xrtol=4 * _EPS))
+            # the refined minimum can only improve on the grid
+            better = res.f_x <= Ev[idx]
+            th[idx] = np.where(better, res.x, th[idx])
+            Ev[idx] = np.where(better, res.f_x, Ev[idx])
+        E_out[sl] = Ev
+        th_out[sl] = th
     E_out = E_out.reshape(shape)
     th_out = th_out.reshape(shape)
     return (E_out[()], th_out[()]) if E_out.ndim == 0 else (E_out, th_out)
@@ -329,16 +334,15 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
             # on the pole side the bracket end may be the pole itself, where V = +inf: step off it
             a = np.where(a == 0.0, 1e-300, a)
             b = np.where(b == np.pi, np.nextafter(np.pi, 0), b)
-            a = np.where(reaches_pole, 0.25, a)
-            b = np.where(reaches_pole, 0.5, b)
             fa, fb = h(a, Dl, ll, El), h(b, Dl, ll, El)
             ok = ~reaches_pole & (np.sign(fa) != np.sign(fb))
-            res = elementwise.find_root(h, (np.where(ok, a, 0.25), np.where(ok, b, 0.5)),
-                                        args=(np.where(ok, Dl, 0.0), np.where(ok, ll, 0.0),
-                                              np.where(ok, El, top.mgR * (1 - top.alpha * np.cos(0.375)))),
-                                        tolerances=dict(xatol=0.0, xrtol=2 * _EPS, fatol=0.0, frtol=0.0))
             # no sign change: theta0 is itself (to rounding) the turning point
-            root = np.where(ok, res.x, np.where(np.abs(fa) <= np.abs(fb), a, b))
+            root = np.where(np.abs(fa) <= np.abs(fb), a, b)
+            idx = np.flatnonzero(ok)
+            if idx.size:
+                res = elementwise.find_root(h, (a[idx], b[idx]), args=(Dl[idx], ll[idx], El[idx]),
+                                            tolerances=dict(xatol=0.0, xrtol=2 * _EPS, fatol=0.0, frtol=0.0))
+                root[idx] = res.x
             # closer than POLE_SNAP to a pole the axis passes (to this precision) through it
             near = np.abs(root - pole_value) < POLE_SNAP
             out[sl] = np.where(reaches_pole | near, pole_value, root)
