@@ -6,7 +6,8 @@ from hypothesis import Phase, settings, strategies as st
 
 from ttlib import TippeTop
 
-settings.register_profile("default", deadline=None, max_examples=25, derandomize=True)
+# derandomize and no example database: every run, local or CI, tests the same examples
+settings.register_profile("default", deadline=None, max_examples=25, derandomize=True, database=None)
 settings.load_profile("default")
 
 #: no shrinking for long integrations (shrinking would rerun them for minutes);

@@ -119,9 +119,15 @@ def test_turning_points_are_the_extremes_of_a_simulation(data):
     th1, th2 = top.turning_points(D, lam, E, theta0=y[0])
     assume(0 < th1 and th2 < np.pi and th2 - th1 > 1e-4)
     T = top.nutation_period(D, lam, E, theta0=y[0])
-    traj = top.simulate(y, np.linspace(0, 1.5 * T, 30001))
-    assert np.isclose(traj.theta.min(), th1, atol=1e-7 * (th2 - th1) + 1e-12)
-    assert np.isclose(traj.theta.max(), th2, atol=1e-7 * (th2 - th1) + 1e-12)
+    # theta at the extremes located by the integrator's event finder (a sampling would miss fast passes)
+    t_min = axis_turning_times(top, y, 2.2 * T, which="min")[:2]
+    t_max = axis_turning_times(top, y, 2.2 * T, which="max")[:2]
+    traj = top.simulate(y, np.unique(np.concatenate([[0.0], t_min, t_max])))
+    lo = traj.theta[np.isin(traj.t, t_min)]
+    hi = traj.theta[np.isin(traj.t, t_max)]
+    assert lo.size and hi.size
+    assert np.allclose(lo, th1, atol=1e-9 * (th2 - th1) + 1e-12)
+    assert np.allclose(hi, th2, atol=1e-9 * (th2 - th1) + 1e-12)
 
 
 def test_below_the_minimum_is_an_error():

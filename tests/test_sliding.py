@@ -18,8 +18,8 @@ def test_jellett_conserved_and_energy_decreasing(data):
     t = np.linspace(0, 10 * 2 * np.pi / w0, 2001)
     try:
         traj = top.simulate_sliding(y0, t, mu=mu, v0=[0.0, 0.0])
-    except ValueError as err:          # a state that would jump off the plane at once
-        assert "would leave the plane" in str(err)
+    except ValueError as err:          # a state that would jump off the plane at once, or Painleve
+        assert "would leave the plane" in str(err) or "friction is too strong" in str(err)
         assume(False)
     scale_L = max(abs(traj.lam[0]), top.I3 * np.abs(traj.omega[0]).max(), top.I3 * w0)
     assert np.abs(traj.lam - traj.lam[0]).max() < 1e-10 * scale_L
@@ -100,6 +100,36 @@ def test_fast_kernel_matches_vector_formulas(data):
     mu = data.draw(st.floats(0.0, 3.0))
     v = data.draw(st.lists(st.floats(-1, 1), min_size=2, max_size=2))
     x = np.concatenate([euler_to_vector(y), body_axis_1(*y[:3]), [0.1, -0.2], v])
-    fast, gn = sliding_kernel(top, mu)(x)
+    fast, gn, _ = sliding_kernel(top, mu)(x)
     ref = sliding_rhs(top, 0.0, x, mu)
     assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())
+
+
+def test_frictional_singularity_is_refused_at_the_start():
+    """Near the inverted position, fast and with strong friction, the normal force is undetermined (Painleve)."""
+    from ttlib import TippeTop
+    top = TippeTop(m=0.2542168309614821, R=0.06, alpha=0.8372796397872377,
+                   I1=0.0002617973080285435, I3=0.00031926500979090675)
+    y0 = [3.09159265, 0.3, 0.0, -24.64749, 40.7309168, 0.0]
+    with pytest.raises(ValueError, match=r"friction is too strong for this state: .* = -[0-9.e+-]+ is not positive"):
+        top.simulate_sliding(y0, [0.0, 1e-3], mu=1.4245870484775667, v0=[0.0, 0.0])
+
+
+def test_integration_stops_where_the_contact_factor_reaches_the_margin(monkeypatch):
+    """The stopping event works: with the margin raised to between the factor's initial and smallest values,
+    the integration stops exactly where the factor crosses it."""
+    import ttlib.sliding as sl
+    top = DEFAULT_TOP
+    y0 = [0.5, 0, 0, 2.0, 10.0, 100.0]
+    t = np.linspace(0, 0.2, 2001)
+    free = top.simulate_sliding(y0, t, mu=2.0, v0=[0.0, 0.0])
+    assert free.singular_at is None
+    c0, cmin = free.contact_factor[0], free.contact_factor.min()
+    assert cmin < c0 - 1e-6
+    margin = 0.5 * (c0 + cmin)
+    monkeypatch.setattr(sl, "SINGULAR_MARGIN", margin)
+    stopped = top.simulate_sliding(y0, t, mu=2.0, v0=[0.0, 0.0])
+    assert stopped.singular_at is not None
+    first = t[np.argmax(free.contact_factor < margin)]
+    assert first - (t[1] - t[0]) <= stopped.singular_at <= first
+    assert np.all(stopped.contact_factor >= margin - 1e-9)

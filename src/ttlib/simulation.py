@@ -311,27 +311,29 @@ def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: f
                          message=str(sol.message))
 
 
-def axis_turning_times(top: "TippeTop", y0: ArrayLike, t_end: float, *, rtol: float = RTOL,
-                       atol: float = ATOL) -> NDArray:
-    r"""Times at which θ(t) has a local minimum, located by the integrator's event finder.
+def axis_turning_times(top: "TippeTop", y0: ArrayLike, t_end: float, *, which: str = "min",
+                       rtol: float = RTOL, atol: float = ATOL) -> NDArray:
+    r"""Times at which θ(t) has a local minimum (``which="min"``) or maximum, by the event finder.
 
-    The event is :math:`\frac{d}{dt}\cos\theta = (\omega\times\hat 3)_z = 0` crossed from
-    above (``cos θ`` at a maximum), found with ``solve_ivp``'s root finder on
-    the DOP853 dense output: accurate to the integration tolerance, not to the
-    sampling.
+    The event is :math:`\frac{d}{dt}\cos\theta = (\omega\times\hat 3)_z = 0`, crossed from
+    above for a minimum of θ (``cos θ`` at a maximum) and from below for a
+    maximum, found with ``solve_ivp``'s root finder on the DOP853 dense output:
+    accurate to the integration tolerance, not to a sampling.
 
     Returns
     -------
     ndarray
         Event times in (0, t_end] [s].
     """
+    if which not in ("min", "max"):
+        raise ValueError(f"which must be 'min' or 'max', got {which!r}")
     y0 = as_state(y0, 6, "y0")
     vec0 = euler_to_vector(y0)
     kernel = rolling_kernel(top)
 
     def event(_t, x):
         return x[0] * x[4] - x[1] * x[3]
-    event.direction = -1
+    event.direction = -1 if which == "min" else 1
     state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0]])
     sol = solve_ivp(lambda _t, x: kernel(x), (0.0, float(t_end)), state0, method="DOP853",
                     rtol=rtol, atol=atol, events=[event])

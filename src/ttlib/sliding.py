@@ -43,6 +43,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding"]
 
 _Z = np.array([0.0, 0.0, 1.0])
+#: the integration stops when the contact condition's factor falls below this (it is 1 without friction)
+SINGULAR_MARGIN = 1e-3
 
 
 @dataclass(frozen=True)
@@ -61,11 +63,20 @@ class SlidingTrajectory(Trajectory):
     contact_lost_at : float or None
         Time at which the normal force reached zero (the integration stops
         there: the model does not describe a jumping top), else ``None``.
+    contact_factor : ndarray, shape (N,)
+        The factor :math:`c = 1 + mR\alpha(p\times\hat 3)_z` of the contact condition
+        (1 without friction; see :func:`sliding_kernel`).
+    singular_at : float or None
+        Time at which the contact condition became singular (its factor fell
+        to ``SINGULAR_MARGIN``; the friction law then leaves the normal force
+        undetermined, Painlevé's paradox); the integration stops there.
     """
 
     sliding_velocity: NDArray = None  # type: ignore[assignment]
+    contact_factor: NDArray = None  # type: ignore[assignment]
     mu: float = np.nan
     contact_lost_at: float | None = None
+    singular_at: float | None = None
 
     @property
     def contact_velocity(self) -> NDArray:  # noqa: D401 - same meaning as the base class
@@ -139,7 +150,8 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Returns
     -------
     SlidingTrajectory
-        Stops early (``contact_lost_at`` set) if the normal force vanishes.
+        Stops early if the normal force vanishes (``contact_lost_at``) or the
+        contact condition becomes singular (``singular_at``).
 
     Raises
     ------
@@ -164,7 +176,11 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
             raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
     state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0], v0])
     kernel = sliding_kernel(top, mu)
-    gn0 = kernel(state0)[1]
+    _, gn0, c0 = kernel(state0)
+    if not c0 > SINGULAR_MARGIN:
+        raise ValueError(f"the friction is too strong for this state: the contact condition's factor "
+                         f"1 + m R alpha (p x e3)_z = {c0:.6g} is not positive, so the normal force is "
+                         "undetermined (Painleve's frictional paradox)")
     if not gn0 > 0.0:
         raise ValueError(f"the initial state needs a normal force g_n = {gn0:.6g} N <= 0: "
                          "the top would leave the plane at once, which this model does not describe")
@@ -174,9 +190,15 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     lift_off.terminal = True
     lift_off.direction = -1
 
+    def singular(_t, x):
+        return kernel(x)[2] - SINGULAR_MARGIN
+    singular.terminal = True
+    singular.direction = -1
+
     sol, t_out, fine = solve(lambda _t, x: kernel(x)[0], state0, t, rtol, atol,
-                             max_step, events=[lift_off])
+                             max_step, events=[lift_off, singular])
     lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
+    sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
     x_fine = sol.sol(fine)
     angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
     keep = np.searchsorted(fine, t_out)
@@ -192,14 +214,18 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         t=t_out, **{k: val[keep] for k, val in angles.items()},
         omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
         D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
-        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, mu=mu, contact_lost_at=lost)
+        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=np.array([kernel(x[:, i])[2] for i in range(x.shape[1])]),
+        mu=mu, contact_lost_at=lost, singular_at=sing)
 
 
 def sliding_kernel(top: "TippeTop", mu: float):
     r"""A fast scalar version of :func:`sliding_rhs` for the integrator.
 
-    Returns ``f(x) -> (dx, g_n)`` with plain floats: the derivative of the
-    13-component state and the normal force.  Same formulas as
+    Returns ``f(x) -> (dx, g_n, c)`` with plain floats: the derivative of the
+    13-component state, the normal force, and :math:`c = 1 + mR\alpha(p\times\hat 3)_z`,
+    the factor that multiplies :math:`g_n/m` in the contact condition (1 without
+    friction; where it reaches 0 the normal force is undetermined, the
+    frictional singularity known as Painlevé's paradox).  Same formulas as
     :func:`_dynamics` (the module docstring), written out component by
     component; tested against it.
     """
@@ -227,9 +253,10 @@ def sliding_kernel(top: "TippeTop", mu: float):
         qxe = q1 * n2 - q2 * n1
         wxd = w1 * d2 - w2 * d1
         pxe = p1 * n2 - p2 * n1
-        gn = (grav + Ra * (qxe - wxd)) / (1.0 / m + Ra * pxe)
+        den = 1.0 / m + Ra * pxe
+        gn = (grav + Ra * (qxe - wxd)) / den
         return ([gn * p1 - q1, gn * p2 - q2, gn * p3 - q3, d1, d2, d3,
                  w2 * b3 - w3 * b2, w3 * b1 - w1 * b3, w1 * b2 - w2 * b1,
-                 vx, vy, gn * u1 / m, gn * u2 / m], gn)
+                 vx, vy, gn * u1 / m, gn * u2 / m], gn, m * den)
 
     return f
