@@ -21,6 +21,7 @@ def test_jellett_conserved_and_energy_decreasing(data):
     except ValueError as err:          # a state that would jump off the plane at once, or Painleve
         assert "would leave the plane" in str(err) or "friction is too strong" in str(err)
         assume(False)
+    assume(traj.t.size >= 3)       # not stopped at once by a lift-off or a frictional singularity
     scale_L = max(abs(traj.lam[0]), top.I3 * np.abs(traj.omega[0]).max(), top.I3 * w0)
     assert np.abs(traj.lam - traj.lam[0]).max() < 1e-10 * scale_L
     # the energy never increases (beyond round-off) while in contact
