@@ -223,3 +223,23 @@ def test_state_from_integrals_errors():
         top.state_from_integrals(D, lam, E, 0.8, sign=0)
     with pytest.raises(ValueError, match="lam must be a finite scalar"):
         top.nutation_period(D, [lam, lam], E)
+
+
+@pytest.mark.parametrize("y0", [
+    # small nutation amplitudes (1e-3 and 1e-4 rad) around precessions of the default top, where E - V
+    # is a difference of nearly equal energies near the turning points (found by the benchmark)
+    [1.1316175222673803, 0.0, 0.0, 0.08802293334658656, -1.4191648820004301, 81.18712691051606],
+    [1.1316175222673803, 0.0, 0.0, 0.008802293334658656, -1.4191648820004301, 81.18712691051606],
+    [1.7757741271114034, 0.0, 0.0, 0.0047760791675535985, 1.9614960289657, -52.16570242826058],
+])
+def test_small_amplitude_periods(y0):
+    import warnings
+    top = DEFAULT_TOP
+    y0 = np.array(y0)
+    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")          # no IntegrationWarning, no division by zero
+        T = top.nutation_period(D, lam, E, theta0=y0[0])
+    events = axis_turning_times(top, y0, 21 * T)
+    measured = (events[-1] - events[0]) / (len(events) - 1)
+    assert abs(measured - T) <= 1e-10 * T

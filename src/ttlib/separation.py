@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+import mpmath
 from scipy.integrate import quad
 from scipy.optimize import elementwise
 
@@ -423,6 +424,69 @@ def _half_period_integrand(top, D, lam, E, th1, th2):
     return dt_du, float(c), float(h)
 
 
+#: decimal digits of the arithmetic in which E - V is evaluated for the period quadratures
+MP_DPS = 40
+
+
+def _quad_integrand(top, D, lam, E, th1, th2):
+    r"""dt/du for ``scipy.integrate.quad`` on θ = θc + Δ sin u, with E − V in ``MP_DPS``-digit arithmetic.
+
+    Near the turning points E − V is a small difference of nearly equal
+    energies; for small nutation amplitudes even extended precision leaves it
+    at rounding level where ``quad`` probes, so it is evaluated with mpmath,
+    and the turning points are polished in the same arithmetic first.
+    Returns ``(f, c, h)`` with ``f(u, rate=None)``; ``rate(theta)`` multiplies
+    the integrand (for the advances of φ and ψ).
+    """
+    mp = mpmath.mp
+    with mpmath.workdps(MP_DPS):
+        m, R, al, I1, I3, grav = (mpmath.mpf(x) for x in (top.m, top.R, top.alpha, top.I1, top.I3, top.g))
+        Dm, lm, Em = mpmath.mpf(D), mpmath.mpf(lam), mpmath.mpf(E)
+        beta, gamma, mR2 = m * R**2 / I3, I1 / I3, m * R**2
+
+        def V_mp(th):
+            z, s2 = mpmath.cos(th), mpmath.sin(th) ** 2
+            A = al - z
+            d = gamma + beta * A**2 + beta * gamma * s2
+            w3 = Dm / (I3 * mpmath.sqrt(d))
+            N = lm + A * I3 * w3
+            return m * grav * R * (1 - al * z) + (
+                (mR2 * A**2 + I1) * N**2 / (I1**2 * s2) + 2 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2) / 2
+
+        def gap(th):
+            return Em - V_mp(th)
+
+        def polish(th):
+            if th <= 0.0 or th >= np.pi:
+                return mpmath.mpf(th)
+            try:
+                return mpmath.findroot(gap, mpmath.mpf(th), tol=mpmath.mpf(10) ** (-2 * MP_DPS // 3))
+            except (ValueError, ZeroDivisionError):   # already exact to the working precision
+                return mpmath.mpf(th)
+
+        t1, t2 = polish(th1), polish(th2)
+        c, h = (t1 + t2) / 2, (t2 - t1) / 2
+
+    def f(u, rate=None):
+        with mpmath.workdps(MP_DPS):
+            uu = mpmath.mpf(u)
+            th = c + h * mpmath.sin(uu)
+            z = mpmath.cos(th)
+            gz = I3 * (beta * ((al - z) ** 2 + 1 - z**2) + gamma) / 2
+            val = mpmath.sqrt(gz) * h * mpmath.cos(uu) / mpmath.sqrt(abs(gap(th)))
+            out = float(val)
+        return out * rate(float(th)) if rate is not None else out
+    del mp
+    return f, float(c), float(h)
+
+
+def _quad(f, what: str) -> float:
+    val, _ = quad(f, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+    if not np.isfinite(val):
+        raise RuntimeError(f"the quadrature for the {what} did not give a finite value")
+    return val
+
+
 def nutation_period(top: "TippeTop", D: float, lam: float, E: float,
                     theta0: float | None = None) -> float:
     r"""Period of θ(t) [s] by quadrature.
@@ -433,16 +497,25 @@ def nutation_period(top: "TippeTop", D: float, lam: float, E: float,
 
     .. math:: T = 2\int_{-\pi/2}^{\pi/2}\frac{\sqrt{g}\,\tfrac12(\theta_2-\theta_1)\cos u}{\sqrt{E - V}}\,du ,
 
-    a smooth integrand, computed with ``scipy.integrate.quad``.
+    a smooth integrand, computed with ``scipy.integrate.quad``.  E − V, a small
+    difference of nearly equal energies near the turning points, is evaluated
+    with mpmath at ``MP_DPS`` digits, and the turning points are polished in
+    that arithmetic.
+
+    Raises
+    ------
+    ValueError
+        Below the minimal energy, or for a (numerically) precessional motion.
+    RuntimeError
+        If the quadrature does not return a finite value.
     """
     D, lam, E = _scalar_triple(D, lam, E)
     th1, th2 = turning_points(top, D, lam, E, theta0)
     if th2 - th1 < 1e-7:
         raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad: "
                          "no nutation period is defined by this quadrature")
-    dt_du, _, _ = _half_period_integrand(top, D, lam, E, th1, th2)
-    val, _ = quad(dt_du, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
-    return 2.0 * val
+    f, _, _ = _quad_integrand(top, D, lam, E, th1, th2)
+    return 2.0 * _quad(f, "nutation period")
 
 
 def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
@@ -460,15 +533,9 @@ def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
                          "the advance of phi per period is not defined")
     if th2 - th1 < 1e-7:
         raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad")
-    dt_du, c, h = _half_period_integrand(top, D, lam, E, th1, th2)
-
-    def dphi(u):
-        return dt_du(u) * _rates(top, c + h * np.sin(u), D, lam)[1]
-
-    def dpsi(u):
-        return dt_du(u) * _rates(top, c + h * np.sin(u), D, lam)[2]
-    a, _ = quad(dphi, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
-    b, _ = quad(dpsi, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+    f, _, _ = _quad_integrand(top, D, lam, E, th1, th2)
+    a = _quad(lambda u: f(u, lambda th: float(_rates(top, th, D, lam)[1])), "advance of phi")
+    b = _quad(lambda u: f(u, lambda th: float(_rates(top, th, D, lam)[2])), "advance of psi")
     return 2.0 * a, 2.0 * b
 
 
