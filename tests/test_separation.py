@@ -243,3 +243,11 @@ def test_small_amplitude_periods(y0):
     events = axis_turning_times(top, y0, 21 * T)
     measured = (events[-1] - events[0]) / (len(events) - 1)
     assert abs(measured - T) <= 1e-10 * T
+
+
+def test_theta0_outside_the_allowed_region_is_an_error():
+    top = DEFAULT_TOP
+    y = np.array([0.8, 0, 0, 0.0, 10.0, 100.0])
+    D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
+    with pytest.raises(ValueError, match=r"theta0 is not in the allowed region"):
+        top.turning_points(D, lam, E, theta0=2.5)

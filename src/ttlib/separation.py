@@ -268,6 +268,12 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
 
 # ----------------------------------------------------------------------------- turning points
 def _check_energy(top, D, lam, E, theta0):
+    """theta0 (default: where V is smallest), after checking that E is attainable there."""
+    if theta0 is not None:
+        theta0 = _finite("theta0", theta0)
+        V0 = V_theta(top, theta0, D, lam)
+        if np.all(V0 <= E + 1e-13 * np.maximum(np.abs(E), top.mgR)):
+            return theta0              # an allowed point: E is above the minimum of V
     E_min, th_min = minimum_of_V(top, D, lam)
     below = E < E_min - 1e-13 * np.maximum(np.abs(E_min), top.mgR)
     if np.any(below):
@@ -276,13 +282,9 @@ def _check_energy(top, D, lam, E, theta0):
         em = np.atleast_1d(E_min)[i]
         raise ValueError(f"no motion has these integrals: E = {e:.12g} J is below the minimum of V, "
                          f"{em:.12g} J (the energy of the precession with these D, lambda)")
-    if theta0 is None:
-        theta0 = th_min
-    else:
-        theta0 = _finite("theta0", theta0)
-        V0 = V_theta(top, theta0, D, lam)
-        if np.any(V0 > E + 1e-13 * np.maximum(np.abs(E), top.mgR)):
-            raise ValueError("theta0 is not in the allowed region V(cos theta0) <= E")
+    if theta0 is not None:
+        raise ValueError("theta0 is not in the allowed region V(cos theta0) <= E")
+    theta0 = th_min
     return theta0
 
 
