@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .kinematics import POLE_TOLERANCE, as_state
+from .kinematics import as_state, require_off_pole
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -162,10 +162,8 @@ def euler_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
         the coordinate equations are singular; use :func:`vector_rhs` there.
     """
     th, _, _, thd, phd, w3 = as_state(y, 6)
+    require_off_pole(th)
     s, c = np.sin(th), np.cos(th)
-    if np.any(np.abs(s) < POLE_TOLERANCE):
-        raise ValueError("the coordinate equations are singular at theta = 0 and theta = pi; "
-                         "integrate the vector form (vector_rhs) there")
     m, R, al, I1, I3 = top.m, top.R, top.alpha, top.I1, top.I3
     mR2 = m * R**2
     A = al - c

@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "moving_frame", "body_axis_1", "euler_to_vector", "vector_to_euler",
-    "angles_from_axes", "euler_along_path", "as_state", "POLE_TOLERANCE",
+    "angles_from_axes", "euler_along_path", "as_state", "require_off_pole", "POLE_TOLERANCE",
 ]
 
 #: sin(theta) below which the Euler angles are treated as singular.
@@ -42,6 +42,13 @@ def as_state(y: ArrayLike, n: int, name: str = "y") -> NDArray:
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr!r}")
     return arr
+
+
+def require_off_pole(theta: NDArray) -> None:
+    """Raise ``ValueError`` where ``|sin theta| < POLE_TOLERANCE``: the coordinate equations are singular there."""
+    if np.any(np.abs(np.sin(theta)) < POLE_TOLERANCE):
+        raise ValueError("the coordinate equations are singular at theta = 0 and theta = pi; "
+                         "integrate the vector form (vector_rhs) there")
 
 
 def moving_frame(theta: ArrayLike, phi: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:

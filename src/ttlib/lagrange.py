@@ -125,7 +125,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 from scipy.special import ellipj, elliprf, elliprj
 
-from .kinematics import POLE_TOLERANCE, as_state, body_axis_1, euler_along_path, euler_to_vector
+from .kinematics import (POLE_TOLERANCE, as_state, body_axis_1, euler_along_path, euler_to_vector,
+                         require_off_pole)
 from .simulation import ATOL, RTOL, check_times, solve
 from .top import _check_real
 
@@ -748,10 +749,8 @@ class LagrangeTop:
             the coordinate equations are singular; use :meth:`vector_rhs` there.
         """
         th, _, _, thd, phd, w3 = as_state(y, 6)
+        require_off_pole(th)
         s, c = np.sin(th), np.cos(th)
-        if np.any(np.abs(s) < POLE_TOLERANCE):
-            raise ValueError("the coordinate equations are singular at theta = 0 and theta = pi; "
-                             "integrate the vector form (vector_rhs) there")
         I1, I3 = self.I1, self.I3
         thdd = s * (phd**2 * c - I3 / I1 * w3 * phd + self.Mgl / I1)
         phdd = thd * (I3 * w3 - 2.0 * I1 * phd * c) / (I1 * s)
