@@ -9,7 +9,7 @@ from ttlib import atlas as A
 from ttlib import separation as S
 from ttlib import special as SP
 
-from conftest import SLOW_PHASES, euler_states, tops
+from conftest import euler_states, tops
 
 
 def _V_mp(top, th, D, lam):

@@ -1,6 +1,5 @@
 """Routh's D, Jellett's lambda and the energy E: formulas, symbolic conservation, numerical conservation."""
 import numpy as np
-import pytest
 import sympy as sp
 from hypothesis import given, strategies as st
 

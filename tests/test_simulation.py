@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from ttlib import DEFAULT_TOP, TippeTop, euler_to_vector
+from ttlib import DEFAULT_TOP
 
 from conftest import SLOW_PHASES, euler_states, tops
 

@@ -27,7 +27,8 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "moving_frame", "body_axis_1", "euler_to_vector", "vector_to_euler",
-    "angles_from_axes", "euler_along_path", "as_state", "require_off_pole", "POLE_TOLERANCE",
+    "angles_from_axes", "euler_along_path", "as_state", "as_initial_state", "orientation_state",
+    "require_off_pole", "POLE_TOLERANCE",
 ]
 
 #: sin(theta) below which the Euler angles are treated as singular.
@@ -42,6 +43,20 @@ def as_state(y: ArrayLike, n: int, name: str = "y") -> NDArray:
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr!r}")
     return arr
+
+
+def as_initial_state(y0: ArrayLike) -> NDArray:
+    """Validate a single initial Euler state: a finite array of shape (6,)."""
+    y0 = as_state(y0, 6, "y0")
+    if y0.ndim != 1:
+        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    return y0
+
+
+def orientation_state(y0: ArrayLike) -> NDArray:
+    r"""``(omega[3], e3[3], b1[3])`` of an Euler state: the vector state and the body axis :math:`b_1`."""
+    y0 = np.asarray(y0, float)
+    return np.concatenate([euler_to_vector(y0), body_axis_1(y0[0], y0[1], y0[2])])
 
 
 def require_off_pole(theta: NDArray) -> None:

@@ -125,9 +125,9 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 from scipy.special import ellipj, elliprf, elliprj
 
-from .kinematics import (POLE_TOLERANCE, as_state, body_axis_1, euler_along_path, euler_to_vector,
+from .kinematics import (POLE_TOLERANCE, as_initial_state, as_state, euler_to_vector, orientation_state,
                          require_off_pole)
-from .simulation import ATOL, RTOL, check_times, solve
+from .simulation import ATOL, RTOL, check_times, sample_path, solve
 from .top import _check_real
 
 __all__ = ["LagrangeTop", "LagrangeTrajectory", "CUSP_RTOL", "STEADY_RTOL"]
@@ -836,19 +836,13 @@ class LagrangeTop:
         RuntimeError
             If the solver fails.
         """
-        y0 = as_state(y0, 6, "y0")
-        if y0.ndim != 1:
-            raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+        y0 = as_initial_state(y0)
         t = check_times(t_eval)
-        state0 = np.concatenate([euler_to_vector(y0), body_axis_1(y0[0], y0[1], y0[2])])
-        sol, t_out, fine = solve(self._kernel(), state0, t, rtol, atol, max_step)
-        x_fine = sol.sol(fine)
-        ang = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
-        keep = np.searchsorted(fine, t_out)
-        ang = {k: v[keep] for k, v in ang.items()}
+        sol, t_out, fine = solve(self._kernel(), orientation_state(y0), t, rtol, atol, max_step)
+        x, ang = sample_path(sol, t_out, fine)
         for name, i in (("phi", 1), ("psi", 2)):
             ang[name] = ang[name] + 2.0 * np.pi * np.round((y0[i] - ang[name][0]) / (2.0 * np.pi))
-        x = x_fine[:6, keep]
+        x = x[:6]
         e3 = x[3:] / np.linalg.norm(x[3:], axis=0)
         L3, Lz, E = self.vector_integrals(x)
         return LagrangeTrajectory(t=t_out, **ang, e3=e3.T.copy(), L3=L3, Lz=Lz, E=E,
@@ -903,9 +897,7 @@ class LagrangeTop:
         :math:`\epsilon/(1-k^2)` (e.g. a top released 1e-6 rad from an
         unstable vertical, :math:`1-k^2\sim10^{-12}`, is off by ~1e-4).
         """
-        y0 = as_state(y0, 6, "y0")
-        if y0.ndim != 1:
-            raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+        y0 = as_initial_state(y0)
         tt = np.asarray(t, dtype=float)
         if tt.ndim != 1 or tt.size < 1:
             raise ValueError(f"t must be a 1-D array of at least 1 time, got shape {tt.shape}")

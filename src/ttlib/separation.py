@@ -440,7 +440,6 @@ def _quad_integrand(top, D, lam, E, th1, th2):
     Returns ``(f, c, h)`` with ``f(u, rate=None)``; ``rate(theta)`` multiplies
     the integrand (for the advances of φ and ψ).
     """
-    mp = mpmath.mp
     with mpmath.workdps(MP_DPS):
         m, R, al, I1, I3, grav = (mpmath.mpf(x) for x in (top.m, top.R, top.alpha, top.I1, top.I3, top.g))
         Dm, lm, Em = mpmath.mpf(D), mpmath.mpf(lam), mpmath.mpf(E)
@@ -478,7 +477,6 @@ def _quad_integrand(top, D, lam, E, th1, th2):
             val = mpmath.sqrt(gz) * h * mpmath.cos(uu) / mpmath.sqrt(abs(gap(th)))
             out = float(val)
         return out * rate(float(th)) if rate is not None else out
-    del mp
     return f, float(c), float(h)
 
 

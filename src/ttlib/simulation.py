@@ -23,12 +23,13 @@ from scipy.integrate import solve_ivp
 
 from .equations import contact_force, rolling_kernel
 from .integrals import vector_integrals
-from .kinematics import as_state, body_axis_1, euler_along_path, euler_to_vector
+from .kinematics import as_initial_state, euler_along_path, orientation_state
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
-__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve"]
+__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve",
+           "sample_path"]
 
 #: Default tolerances of the integrations (relative and absolute).
 RTOL = 1e-13
@@ -217,13 +218,9 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
     RuntimeError
         If the solver fails.
     """
-    y0 = as_state(y0, 6, "y0")
-    if y0.ndim != 1:
-        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    y0 = as_initial_state(y0)
     t = check_times(t_eval)
-    vec0 = euler_to_vector(y0)
-    b10 = body_axis_1(y0[0], y0[1], y0[2])
-    state0 = np.concatenate([vec0, b10, [0.0, 0.0]])
+    state0 = np.concatenate([orientation_state(y0), [0.0, 0.0]])
 
     kernel = rolling_kernel(top)
 
@@ -234,17 +231,27 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
     return _rolling_trajectory(top, sol, t_out, fine)
 
 
-def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray) -> Trajectory:
+def sample_path(sol, t_out: NDArray, fine: NDArray) -> tuple[NDArray, dict[str, NDArray]]:
+    """The integrated state at ``t_out`` and the Euler angles and rates there.
+
+    The angles are unwrapped on the finer times ``fine`` (``t_out`` and the
+    solver's steps, see :func:`solve`), which requires the state to start
+    with ``(omega, e3, b1)``.
+    """
     x_fine = sol.sol(fine)
     angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
     keep = np.searchsorted(fine, t_out)
-    x = x_fine[:, keep]
+    return x_fine[:, keep], {k: v[keep] for k, v in angles.items()}
+
+
+def _rolling_trajectory(top: "TippeTop", sol, t_out: NDArray, fine: NDArray) -> Trajectory:
+    x, angles = sample_path(sol, t_out, fine)
     omega, e3 = x[:3], x[3:6]
     a = top.R * (top.alpha * e3 - np.array([[0.0], [0.0], [1.0]]))
     com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
     D, lam, E = vector_integrals(top, x[:6])
     return Trajectory(
-        t=t_out, **{k: v[keep] for k, v in angles.items()},
+        t=t_out, **angles,
         omega=omega.T.copy(), e3=e3.T.copy(), com=com.T.copy(),
         com_velocity=(-np.cross(omega, a, axis=0)).T.copy(),
         D=D, lam=lam, E=E, force=contact_force(top, x[:6]).T.copy(),
@@ -293,9 +300,7 @@ def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: f
     -------
     EulerSolution
     """
-    y0 = as_state(y0, 6, "y0")
-    if y0.ndim != 1:
-        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    y0 = as_initial_state(y0)
     t = check_times(t_eval)
     from .equations import euler_rhs
 
@@ -327,14 +332,13 @@ def axis_turning_times(top: "TippeTop", y0: ArrayLike, t_end: float, *, which: s
     """
     if which not in ("min", "max"):
         raise ValueError(f"which must be 'min' or 'max', got {which!r}")
-    y0 = as_state(y0, 6, "y0")
-    vec0 = euler_to_vector(y0)
+    y0 = as_initial_state(y0)
     kernel = rolling_kernel(top)
 
     def event(_t, x):
         return x[0] * x[4] - x[1] * x[3]
     event.direction = -1 if which == "min" else 1
-    state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0]])
+    state0 = np.concatenate([orientation_state(y0), [0.0, 0.0]])
     sol = solve_ivp(lambda _t, x: kernel(x), (0.0, float(t_end)), state0, method="DOP853",
                     rtol=rtol, atol=atol, events=[event])
     if sol.status == -1:

@@ -34,8 +34,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .integrals import vector_integrals
-from .kinematics import as_state, body_axis_1, euler_along_path, euler_to_vector
-from .simulation import ATOL, RTOL, Trajectory, check_times, solve
+from .kinematics import as_initial_state, euler_to_vector, orientation_state
+from .simulation import ATOL, RTOL, Trajectory, check_times, sample_path, solve
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -162,9 +162,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     if isinstance(mu, bool) or not isinstance(mu, Real) or not np.isfinite(mu) or mu < 0:
         raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
     mu = float(mu)
-    y0 = as_state(y0, 6, "y0")
-    if y0.ndim != 1:
-        raise ValueError(f"y0 must be a single state of shape (6,), got shape {y0.shape}")
+    y0 = as_initial_state(y0)
     t = check_times(t_eval)
     vec0 = euler_to_vector(y0)
     omega0, e30 = vec0[:3], vec0[3:]
@@ -174,7 +172,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         v0 = np.asarray(v0, dtype=float)
         if v0.shape != (2,) or not np.all(np.isfinite(v0)):
             raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
-    state0 = np.concatenate([vec0, body_axis_1(y0[0], y0[1], y0[2]), [0.0, 0.0], v0])
+    state0 = np.concatenate([orientation_state(y0), [0.0, 0.0], v0])
     kernel = sliding_kernel(top, mu)
     _, gn0, c0 = kernel(state0)
     if not c0 > SINGULAR_MARGIN:
@@ -199,10 +197,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
                              max_step, events=[lift_off, singular])
     lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
     sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
-    x_fine = sol.sol(fine)
-    angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
-    keep = np.searchsorted(fine, t_out)
-    x = x_fine[:, keep]
+    x, angles = sample_path(sol, t_out, fine)
     rows = [_dynamics(top, x[:, i], mu) for i in range(x.shape[1])]
     v = np.array([r[3] for r in rows])
     vA = np.array([r[4] for r in rows])
@@ -211,7 +206,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     D, lam, E = vector_integrals(top, x[:6], com_velocity=v.T)
     com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
     return SlidingTrajectory(
-        t=t_out, **{k: val[keep] for k, val in angles.items()},
+        t=t_out, **angles,
         omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
         D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
         _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=np.array([kernel(x[:, i])[2] for i in range(x.shape[1])]),
