@@ -8,6 +8,14 @@ by the sign of :math:`\dot\varphi \propto N(\theta) = \lambda + (\alpha-\cos\the
 at the turning points: *waves* (same sign), *cusps* (zero at one of them),
 *loops* (opposite signs).
 
+On the surface lie the special curves (:func:`special_curves`): the vertical
+rotations at θ = 0 and θ = π on the lines :math:`D = r_\pm\lambda`
+(:func:`vertical_rotations`; the inverted one only above the spin
+:func:`pole_threshold`), the spherical-pendulum type D = 0, the line λ = 0 and
+the planar-pendulum point D = λ = 0.  Above it, the **cusp surface**
+:math:`E_c(D, \lambda)` (:func:`cusp_surface`) separates waves (below) from
+loops (above).
+
 The minimal surface is computed without a general-purpose minimiser: V is a
 quadratic form in (λ, D) whose coefficients depend on θ only
 (:func:`ttlib.separation.V_coefficients`), so V on a fixed θ grid costs three
@@ -30,7 +38,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
 __all__ = ["ATLAS_GRID", "V_theta_complex", "dV_dtheta", "minimal_surface", "local_minima",
-           "Classification", "classify", "KINDS"]
+           "Classification", "classify", "KINDS", "pole_curvature", "pole_threshold",
+           "VerticalRotations", "vertical_rotations", "h_ratio", "CuspSurface", "cusp_surface",
+           "Curve", "special_curves"]
 
 
 def _atlas_grid() -> NDArray:
@@ -43,16 +53,54 @@ def _atlas_grid() -> NDArray:
 ATLAS_GRID: NDArray = _atlas_grid()
 
 
+def _n_form(top: "TippeTop", z, s2):
+    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
+
+    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
+    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
+    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
+    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
+    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
+    Works for complex z, s2 (complex-step derivatives).
+    """
+    A = top.alpha - z
+    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
+            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
+
+
+#: grid columns evaluated in the expanded quadratic form (fast matrix product); the
+#: others, within 0.05 rad of a pole, in the N form of :func:`_n_form` (accurate there)
+_MID = (ATLAS_GRID >= 0.05) & (ATLAS_GRID <= np.pi - 0.05)
+
+
 @lru_cache(maxsize=32)
 def _grid_coefficients(top: "TippeTop"):
-    return S._coefficients(top, np.cos(ATLAS_GRID), np.sin(ATLAS_GRID) ** 2)
+    mid = S._coefficients(top, np.cos(ATLAS_GRID[_MID]), np.sin(ATLAS_GRID[_MID]) ** 2)
+    near = _n_form(top, np.cos(ATLAS_GRID[~_MID]), np.sin(ATLAS_GRID[~_MID]) ** 2)
+    return mid, near
+
+
+def _V_grid(top: "TippeTop", D: NDArray, lam: NDArray) -> NDArray:
+    """V on :data:`ATLAS_GRID` for each (D, λ): shape (n, grid size)."""
+    (U, a, b, c), (Un, k1, k2, k3, q) = _grid_coefficients(top)
+    out = np.empty((D.size, ATLAS_GRID.size))
+    # V = [lam^2, lam D, D^2] @ [a; b; c] + U away from the poles: one matrix product
+    out[:, _MID] = np.stack([lam**2, lam * D, D**2], axis=1) @ np.stack([a, b, c]) + U
+    Dc, lc = D[:, None], lam[:, None]
+    N = lc + q * Dc
+    out[:, ~_MID] = Un + 0.5 * (k1 * N**2 + k2 * Dc * N + k3 * Dc**2)
+    return out
 
 
 def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     """V(cos θ, D, λ) for complex θ (the same formula, analytically continued), for complex-step derivatives."""
     theta = np.asarray(theta, dtype=complex)
-    U, a, b, c = S._coefficients(top, np.cos(theta), np.sin(theta) ** 2)
-    return U + a * lam**2 + b * lam * D + c * D**2
+    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
 
 
 def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
@@ -93,9 +141,7 @@ def _polish(top, theta, lo, hi, D, lam, max_iterations=30):
 
 def _candidates(top, D, lam, n_best):
     """Grid local minima (at most n_best per point, lowest first): indices and values."""
-    U, a, b, c = _grid_coefficients(top)
-    # V on the grid as one matrix product: [lam^2, lam D, D^2] @ [a; b; c] + U
-    Vg = np.stack([lam**2, lam * D, D**2], axis=1) @ np.stack([a, b, c]) + U
+    Vg = _V_grid(top, D, lam)
     interior = np.zeros_like(Vg, dtype=bool)
     interior[:, 1:-1] = (Vg[:, 1:-1] <= Vg[:, :-2]) & (Vg[:, 1:-1] <= Vg[:, 2:])
     # the end points count as minima when V falls towards the pole (possible near a vertical ratio)
@@ -175,16 +221,28 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
     for k, v in zip(order[0], vals[0]):
         if not np.isfinite(v):
             break
+        if k in (0, g.size - 1):
+            # V falls towards the pole: on the pole's vertical-rotation line the pole itself
+            # (finite V, dV/dθ = 0 by symmetry) is the minimum; off it V → ∞ and the well is interior
+            pole = 0.0 if k == 0 else np.pi
+            Vp = float(S.V_theta(top, pole, D, lam))
+            if Vp <= v:
+                out.append((Vp, pole))
+                continue
         lo = g[k - 1] if k > 0 else 0.5 * g[0]
         hi = g[k + 1] if k < g.size - 1 else np.pi - 0.5 * g[0]
         th = float(_polish(top, np.array([g[k]]), np.array([lo]), np.array([hi]),
                            np.array([D]), np.array([lam]))[0])
         out.append((float(S.V_theta(top, th, D, lam)), th))
-    # merge duplicates (neighbouring grid minima of one flat well)
+    # merge duplicates: neighbouring grid minima of one flat well polish to the same point, or
+    # (where V is flat to rounding, as at the threshold of the inverted spin) to equal energies
     out.sort(key=lambda p: p[1])
     merged: list[tuple[float, float]] = []
+    scale = top.mgR + max((abs(E) for E, _ in out), default=0.0)
     for E, th in out:
-        if merged and abs(th - merged[-1][1]) < 1e-6:
+        if merged and (abs(th - merged[-1][1]) < 1e-6 or abs(E - merged[-1][0]) <= 1e-13 * scale):
+            if E < merged[-1][0]:
+                merged[-1] = (E, th)
             continue
         merged.append((E, th))
     return merged
@@ -281,3 +339,233 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
     family = np.where((D == 0) & (lam == 0), "D = lambda = 0",
                       np.where(D == 0, "D = 0", np.where(lam == 0, "lambda = 0", "generic"))).astype(object)
     return Classification(kind=kind, family=family, at=at, theta1=th1, theta2=th2)
+
+
+# ----------------------------------------------------------------------------- the vertical rotations
+def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial^2 V/\partial\theta^2` at the pole on its vertical-rotation line [J/rad²], vectorised over λ.
+
+    On the line :math:`D = r_\pm\lambda` (:func:`ttlib.separation.vertical_ratio`)
+    V is finite and even in the distance from the pole, and it is a sum of
+    gravity and a part quadratic in λ:
+    :math:`V''(\text{pole}) = \pm\alpha mgR + \lambda^2 K_\pm`, with
+    :math:`K_\pm = \partial^2_\theta[V(\cdot, r_\pm, 1) - U]` at the pole, computed here by
+    Richardson extrapolation of :math:`V'(\theta)/(\theta - \theta_{\rm pole})`
+    (the complex-step V' of the stable N form; relative error ~1e-10).
+
+    Parameters
+    ----------
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+    lam : array_like
+        Jellett's λ [kg m²/s].
+    """
+    lam = S._finite("lam", lam)
+    r = S.vertical_ratio(top, pole)
+    if not np.isfinite(r):
+        raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
+    return pole * top.alpha * top.mgR + lam**2 * _pole_K(top, pole)
+
+
+@lru_cache(maxsize=64)
+def _pole_K(top: "TippeTop", pole: int) -> float:
+    r = S.vertical_ratio(top, pole)
+    th0 = 0.0 if pole == 1 else np.pi
+
+    def slope(h):
+        th = th0 + pole * h
+        kinetic = dV_dtheta(top, th, r, 1.0) - top.mgR * top.alpha * np.sin(th)
+        return float(kinetic / (pole * h))
+    # slope(h) = K + c1 h^2 + c2 h^4 + ...: two Richardson steps remove the h^2 and h^4 terms
+    h = 2e-3
+    return (64 * slope(h / 4) - 20 * slope(h / 2) + slope(h)) / 45
+
+
+def pole_threshold(top: "TippeTop", pole: int) -> float:
+    r"""The |λ| above which the vertical rotation at the pole is a minimum of V [kg m²/s].
+
+    :math:`\lambda_c^2 = -(\pm\alpha mgR)/K_\pm` (:func:`pole_curvature`): 0 if the
+    pole is a minimum for every spin (θ = 0 for a tippe top), ``inf`` if for none.
+    Above it the vertical rotation lies on the minimal surface (the pole is then
+    the global minimum: V has a single well, see the atlas chapter); below it, its
+    energy V(pole) lies *above* the surface, on the boundary of the nutations that
+    reach the pole — an energetically unstable vertical spin.
+    """
+    K = _pole_K(top, pole)
+    grav = pole * top.alpha * top.mgR
+    if grav >= 0 and K >= 0:
+        return 0.0
+    if grav < 0 and K > 0:
+        return float(np.sqrt(-grav / K))
+    return float("inf")          # K < 0: the spin destabilises; no admissible top found with it
+
+
+@dataclass(frozen=True)
+class VerticalRotations:
+    """Vertical rotations at one pole along its line D = r λ (arrays over λ).
+
+    Attributes
+    ----------
+    pole : int
+        +1 (θ = 0) or −1 (θ = π).
+    D, lam : ndarray
+        The integrals [kg m²/s].
+    omega3 : ndarray
+        The spin [rad/s], :math:`\\omega_3 = D/(I_3\\sqrt{d(\\pm1)})`.
+    E : ndarray
+        The energy V(pole) [J].
+    on_surface : ndarray of bool
+        Whether the pole is the minimum of V (|λ| ≥ :func:`pole_threshold`), i.e. the
+        vertical rotation is a point of the minimal surface.
+    """
+
+    pole: int
+    D: NDArray
+    lam: NDArray
+    omega3: NDArray
+    E: NDArray
+    on_surface: NDArray
+
+
+def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRotations:
+    r"""The vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``) with Jellett's λ = ``lam``."""
+    lam = np.asarray(S._finite("lam", lam), dtype=float)
+    r = S.vertical_ratio(top, pole)
+    if not np.isfinite(r):
+        raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
+    D = r * lam
+    E = S.V_theta(top, np.full(lam.shape, 0.0 if pole == 1 else np.pi), D, lam)
+    w3 = D / (top.I3 * np.sqrt(S.routh_d(top, float(pole))))
+    return VerticalRotations(pole=pole, D=D, lam=lam, omega3=w3, E=np.asarray(E),
+                             on_surface=np.abs(lam) >= pole_threshold(top, pole))
+
+
+# ----------------------------------------------------------------------------- the cusp surface
+def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r""":math:`h(z) = (\alpha - z)/\sqrt{d(z)}` (dimensionless), so that :math:`I_1\dot\varphi\sin^2\theta = \lambda + h D`.
+
+    Strictly decreasing on [−1, 1]:
+    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
+    without the minus sign).
+    """
+    z = S._check_z(z)
+    return (top.alpha - z) / np.sqrt(S.routh_d(top, z))
+
+
+@dataclass(frozen=True)
+class CuspSurface:
+    """Where φ̇ vanishes at a turning latitude: the surface that separates waves from loops.
+
+    Attributes
+    ----------
+    exists : ndarray of bool
+        Whether some latitude has φ̇ = 0 for this (D, λ): :math:`-\\lambda/D \\in [h(1), h(-1)]`.
+    theta : ndarray
+        The cusp latitude θc [rad], root of :math:`\\lambda + h(\\cos\\theta_c)D = 0`; NaN where
+        ``exists`` is False (no such latitude).
+    E : ndarray
+        The cusp energy :math:`V(\\cos\\theta_c, D, \\lambda)` [J]; ``inf`` where ``exists`` is False
+        (no energy gives cusps).
+    at : ndarray of str
+        ``"theta1"`` if θc lies above the precession latitude (θc < θ_min: the cusps
+        sit on the upper turning circle), ``"theta2"`` if below; ``""`` where none.
+    """
+
+    exists: NDArray
+    theta: NDArray
+    E: NDArray
+    at: NDArray
+
+
+def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
+    r"""The cusp energy :math:`E_c(D, \lambda)`, vectorised: waves for :math:`E_{\min} < E < E_c`, loops above.
+
+    At :math:`E = E_c` the turning latitude θc has :math:`\dot\theta = \dot\varphi = 0`
+    (cusps).  Below :math:`E_c` the band :math:`[\theta_1, \theta_2]` does not reach θc and
+    φ̇ keeps its sign; above, it contains θc and φ̇ changes sign (loops).  Since h
+    is monotone, θc is unique; it is found by ``brentq``-type bracketing
+    (``scipy.optimize.elementwise.find_root``) in z.
+    """
+    from scipy.optimize import elementwise
+
+    D, lam = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam))
+    h_top, h_bottom = float(h_ratio(top, 1.0)), float(h_ratio(top, -1.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        target = np.where(D != 0, -lam / np.where(D != 0, D, 1.0), np.inf)
+    exists = (D != 0) & (target >= h_top) & (target <= h_bottom)
+    theta = np.full(D.shape, np.nan)
+    E = np.full(D.shape, np.inf)
+    at = np.full(D.shape, "", dtype=object)
+    if np.any(exists):
+        tg = target[exists]
+        res = elementwise.find_root(lambda z, t: (top.alpha - z) / np.sqrt(S.routh_d(top, z)) - t,
+                                    (np.full(tg.shape, -1.0), np.full(tg.shape, 1.0)), args=(tg,),
+                                    tolerances=dict(xatol=4 * np.finfo(float).eps, xrtol=0.0))
+        zc = np.clip(res.x, -1.0, 1.0)
+        thc = np.arccos(zc)
+        theta[exists] = thc
+        E[exists] = S.V_theta(top, thc, D[exists], lam[exists])
+        _, th_min = minimal_surface(top, D[exists], lam[exists])
+        at[exists] = np.where(thc < th_min, "theta1", "theta2")
+    return CuspSurface(exists=exists[()], theta=theta[()], E=E[()], at=at[()] if at.ndim else at)
+
+
+# ----------------------------------------------------------------------------- the special curves
+@dataclass(frozen=True)
+class Curve:
+    """A curve of the atlas: points (D, λ, E) with the precession latitude θ (arrays of one length)."""
+
+    name: str
+    D: NDArray
+    lam: NDArray
+    E: NDArray
+    theta: NDArray
+
+
+def special_curves(top: "TippeTop", D_max: float, lam_max: float, n: int = 201) -> dict[str, Curve]:
+    r"""The special curves of the minimal surface inside :math:`|D| \le D_{\max}`, :math:`|\lambda| \le \lambda_{\max}`.
+
+    Returns a dict with
+
+    * ``"theta = 0"``, ``"theta = pi"``: the vertical rotations lying on the
+      surface (on the lines :math:`D = r_\pm\lambda`, for θ = π only where
+      :math:`|\lambda| \ge \lambda_c`, :func:`pole_threshold`);
+    * ``"theta = pi, above"``: the slower inverted vertical rotations, whose energy
+      V(π) lies above the surface (each is the unstable end point of nutations
+      that reach θ = π);
+    * ``"D = 0"`` (spherical-pendulum type) and ``"lambda = 0"``: the minimal
+      surface along the two axes;
+    * ``"D = lambda = 0"``: the single point :math:`E = mgR(1-\alpha)`, θ = 0.
+
+    Parameters
+    ----------
+    D_max, lam_max : float
+        Half-widths of the (D, λ) window [kg m²/s], positive.
+    n : int
+        Number of samples along each line (≥ 3).
+    """
+    if not (np.isfinite(D_max) and D_max > 0):
+        raise ValueError(f"D_max must be positive and finite, got {D_max!r}")
+    if not (np.isfinite(lam_max) and lam_max > 0):
+        raise ValueError(f"lam_max must be positive and finite, got {lam_max!r}")
+    if int(n) < 3:
+        raise ValueError(f"n must be at least 3, got {n!r}")
+    out: dict[str, Curve] = {}
+    for pole, name in ((1, "theta = 0"), (-1, "theta = pi")):
+        r = S.vertical_ratio(top, pole)
+        lim = min(lam_max, D_max / abs(r)) if np.isfinite(r) else 0.0
+        vr = vertical_rotations(top, pole, np.linspace(-lim, lim, int(n)))
+        th = np.full(vr.lam.shape, 0.0 if pole == 1 else np.pi)
+        on = vr.on_surface
+        out[name] = Curve(name, vr.D[on], vr.lam[on], vr.E[on], th[on])
+        if pole == -1:
+            out[name + ", above"] = Curve(name + ", above", vr.D[~on], vr.lam[~on], vr.E[~on], th[~on])
+    lam = np.linspace(-lam_max, lam_max, int(n))
+    E, th = minimal_surface(top, np.zeros_like(lam), lam)
+    out["D = 0"] = Curve("D = 0", np.zeros_like(lam), lam, E, th)
+    D = np.linspace(-D_max, D_max, int(n))
+    E, th = minimal_surface(top, D, np.zeros_like(D))
+    out["lambda = 0"] = Curve("lambda = 0", D, np.zeros_like(D), E, th)
+    E0, th0 = minimal_surface(top, 0.0, 0.0)
+    out["D = lambda = 0"] = Curve("D = lambda = 0", np.zeros(1), np.zeros(1), np.atleast_1d(E0), np.atleast_1d(th0))
+    return out

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:  # pragma: no cover
     from numpy.typing import ArrayLike, NDArray
 
+    from .atlas import Classification, CuspSurface
     from .simulation import Trajectory
     from .sliding import SlidingTrajectory
 
@@ -190,6 +191,22 @@ class TippeTop:
         """θ(t), φ(t), ψ(t) by quadrature; see :func:`ttlib.separation.motion_from_integrals`."""
         from .separation import motion_from_integrals
         return motion_from_integrals(self, D, lam, E, t, **kwargs)
+
+    # -------------------------------------------------------------- the atlas
+    def minimal_surface(self, D: "ArrayLike", lam: "ArrayLike") -> tuple["NDArray", "NDArray"]:
+        """(E_min, θ_min): the minimum of V over θ, broadcasting; see :func:`ttlib.atlas.minimal_surface`."""
+        from .atlas import minimal_surface
+        return minimal_surface(self, D, lam)
+
+    def classify(self, D: "ArrayLike", lam: "ArrayLike", E: "ArrayLike") -> "Classification":
+        """The kind of motion of each triple (D, λ, E); see :func:`ttlib.atlas.classify`."""
+        from .atlas import classify
+        return classify(self, D, lam, E)
+
+    def cusp_surface(self, D: "ArrayLike", lam: "ArrayLike") -> "CuspSurface":
+        """The energy E_c(D, λ) that separates waves from loops; see :func:`ttlib.atlas.cusp_surface`."""
+        from .atlas import cusp_surface
+        return cusp_surface(self, D, lam)
 
     # -------------------------------------------------------------- simulation
     def simulate(self, y0: "ArrayLike", t_eval: "ArrayLike", **kwargs) -> "Trajectory":
