@@ -1,0 +1,320 @@
+r"""Asymptotic states of the sliding tippe top and their stability.
+
+The rolling-and-sliding top of :mod:`ttlib.sliding` (friction
+:math:`F_f = -\mu g_n v_A`) loses energy, :math:`\dot E = -\mu g_n|v_A|^2`,
+while Jellett's :math:`\lambda = -L\cdot a/R` is conserved.  Its asymptotic
+states are the *gliding-free* motions, :math:`v_A \equiv 0`, on which the
+friction does no work: the vertical spins at θ = 0 and θ = π, and the
+tumbling precessions in between, with the centre of mass at rest
+(:math:`v_{CM} = -\omega\times a = 0`, so :math:`\omega\parallel a`, the normal
+force is :math:`mg` and the reaction vertical).
+
+Tumbling states
+    :math:`\omega = k(\alpha\hat 3 - \hat z)` gives :math:`\dot\psi = -\alpha\dot\varphi`,
+    :math:`\omega_3 = \dot\varphi(\cos\theta - \alpha)`; the torque balance
+    :math:`\dot\varphi\,\hat z\times L = a\times mg\hat z` gives
+
+    .. math::
+
+       \dot\varphi^2 = \frac{mgR\alpha}{I_3(\alpha + (\gamma-1)\cos\theta)},\qquad
+       \lambda = \dot\varphi\,[I_1\sin^2\theta + I_3(\alpha-\cos\theta)^2].
+
+Vertical spins
+    Linearising the sliding equations about :math:`\hat 3 = \pm\hat z`,
+    :math:`\omega = \omega_3\hat 3` (:func:`symbolic_linearisation`; the normal
+    force is :math:`mg` to first order) gives, in the complex variables
+    :math:`e_x + ie_y`, :math:`\omega_x + i\omega_y`, :math:`v_x + iv_y`, a
+    3×3 complex system.  A root crosses the imaginary axis only at
+    :math:`\lambda^2 = \lambda_\pm^2`,
+
+    .. math::
+
+       \lambda_{+}^2 = \frac{mgR\alpha I_3(1-\alpha)^4}{\gamma - (1-\alpha)}\ (\theta = 0),\qquad
+       \lambda_{-}^2 = \frac{mgR\alpha I_3(1+\alpha)^4}{(1+\alpha) - \gamma}\ (\theta = \pi),
+
+    for every μ > 0: the ends of the tumbling branch.  For
+    :math:`1-\alpha<\gamma<1+\alpha` the spin at θ = 0 is asymptotically stable
+    for :math:`|\lambda| < \lambda_+` and unstable above; the inverted spin is
+    asymptotically stable for :math:`|\lambda| > \lambda_-` and unstable below
+    (Ebenfeld and Scheck 1995; Bou-Rabee, Marsden and Romero 2004; Rutstam).
+    In this library's normalisation :math:`\lambda = -L\cdot a/R`; with the
+    paper's :math:`-L\cdot a` the thresholds carry :math:`R^3` instead of R.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import brentq
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sliding_eigenvalues",
+           "pole_wobble_period",
+           "vertical_spin_lambda", "vertical_spin_threshold", "inverted_spin_threshold",
+           "tumbling_states", "tumbling_inclination", "asymptotic_inclination", "vertical_spin_state"]
+
+
+def _check_pole(pole: int) -> int:
+    if isinstance(pole, bool) or pole not in (1, -1):
+        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    return int(pole)
+
+
+def _check_mu(mu: float) -> float:
+    mu = float(mu)
+    if not np.isfinite(mu) or mu < 0:
+        raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
+    return mu
+
+
+# ----------------------------------------------------------------------------- linearisation
+@lru_cache(maxsize=2)
+def symbolic_linearisation(pole: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, sp.Symbol]]:
+    r"""The sliding equations linearised about the vertical spin at a pole, with sympy.
+
+    State :math:`X = (e_x, e_y, \omega_x, \omega_y, v_x, v_y)` (horizontal
+    components of :math:`\hat 3`, ω and :math:`v_{CM}`); :math:`\hat 3_z` and
+    :math:`\omega_z` follow from :math:`|\hat 3| = 1` and
+    :math:`\omega\cdot\hat 3 = \omega_3` (constant at first order, since
+    :math:`\dot\omega_3 = (a\times F)\cdot\hat 3/I_3` is quadratic).  The
+    equations are :math:`\dot{\hat 3} = \omega\times\hat 3`,
+    :math:`I_1\dot\omega = a\times F - (I_3-I_1)(\dot\omega_3\hat 3 + \omega_3\dot{\hat 3})`,
+    :math:`m\dot v = F_{xy}`, with :math:`F = g_n(\hat z - \mu v_A)`,
+    :math:`v_A = v + \omega\times a`, :math:`v_z = -R\alpha(\omega\times\hat 3)_z`,
+    and :math:`g_n = mg` (:math:`g_n - mg = m\ddot s_z` is quadratic at the pole).
+
+    Parameters
+    ----------
+    pole : int
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    J : sympy.Matrix, shape (6, 6)
+        The real Jacobian :math:`\partial\dot X/\partial X` at X = 0.
+    M : sympy.Matrix, shape (3, 3)
+        The same system in the complex variables :math:`e_x+ie_y`,
+        :math:`\omega_x+i\omega_y`, :math:`v_x+iv_y` (J is built of 2×2 blocks
+        :math:`[[a, -b], [b, a]]`, i.e. :math:`a+ib`; checked).
+    symbols : dict
+        ``m, R, alpha, I1, I3, g, mu, omega3``.
+    """
+    pole = _check_pole(pole)
+    m, R, al, I1, I3, g, mu = sp.symbols("m R alpha I_1 I_3 g mu", positive=True)
+    w3 = sp.Symbol("omega_3", real=True)
+    ex, ey, wx, wy, vx, vy = X = sp.symbols("e_x e_y omega_x omega_y v_x v_y", real=True)
+    ez = pole * sp.sqrt(1 - ex**2 - ey**2)
+    e3 = sp.Matrix([ex, ey, ez])
+    Z = sp.Matrix([0, 0, 1])
+    om = sp.Matrix([wx, wy, (w3 - wx * ex - wy * ey) / ez])
+    a = R * (al * e3 - Z)
+    e3d = om.cross(e3)
+    v = sp.Matrix([vx, vy, -R * al * e3d[2]])
+    vA = v + om.cross(a)
+    F = m * g * (Z - mu * vA)
+    T = a.cross(F)
+    w3d = T.dot(e3) / I3
+    omd = (T - (I3 - I1) * (w3d * e3 + w3 * e3d)) / I1
+    rhs = sp.Matrix([e3d[0], e3d[1], omd[0], omd[1], F[0] / m, F[1] / m])
+    J = sp.simplify(rhs.jacobian(X).subs({x: 0 for x in X}))
+    for j in range(3):
+        for k in range(3):
+            if sp.simplify(J[2 * j, 2 * k] - J[2 * j + 1, 2 * k + 1]) != 0 or \
+                    sp.simplify(J[2 * j, 2 * k + 1] + J[2 * j + 1, 2 * k]) != 0:  # pragma: no cover
+                raise RuntimeError("the linearisation is not rotation invariant")
+    M = sp.Matrix(3, 3, lambda j, k: sp.simplify(J[2 * j, 2 * k] + sp.I * J[2 * j + 1, 2 * k]))
+    names = dict(m=m, R=R, alpha=al, I1=I1, I3=I3, g=g, mu=mu, omega3=w3)
+    return J, M, names
+
+
+@lru_cache(maxsize=2)
+def _matrix_function(pole: int):
+    _, M, s = symbolic_linearisation(pole)
+    return sp.lambdify([s[k] for k in ("m", "R", "alpha", "I1", "I3", "g", "mu", "omega3")], M, "numpy")
+
+
+def linearised_sliding_matrix(top: "TippeTop", omega3: float, pole: int, mu: float) -> NDArray:
+    r"""The complex 3×3 matrix M of the linearisation about a vertical spin.
+
+    :math:`\dot\xi = M\xi` for :math:`\xi = (e_x+ie_y, \omega_x+i\omega_y, v_x+iv_y)`
+    (:func:`symbolic_linearisation`), numerically.
+
+    Parameters
+    ----------
+    omega3 : float
+        Spin :math:`\omega\cdot\hat 3` [rad/s].
+    pole : int
+        +1 (θ = 0) or -1 (θ = π).
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+
+    Returns
+    -------
+    ndarray, shape (3, 3), complex
+    """
+    pole = _check_pole(pole)
+    mu = _check_mu(mu)
+    return np.array(_matrix_function(pole)(top.m, top.R, top.alpha, top.I1, top.I3, top.g, mu,
+                                           float(omega3)), dtype=complex)
+
+
+def linearised_sliding_eigenvalues(top: "TippeTop", omega3: float, pole: int, mu: float) -> NDArray:
+    r"""Eigenvalues [1/s] of the linearised sliding top at a vertical spin, sorted by real part (largest first).
+
+    The real 6-dimensional system has these three and their complex
+    conjugates.  The spin is asymptotically stable (linearly) if all real
+    parts are negative.
+
+    Returns
+    -------
+    ndarray, shape (3,), complex
+    """
+    ev = np.linalg.eigvals(linearised_sliding_matrix(top, omega3, pole, mu))
+    return ev[np.argsort(-ev.real)]
+
+
+def pole_wobble_period(top: "TippeTop", omega3: float, pole: int, mu: float) -> float:
+    r"""Period [s] of the wobble of θ(t) near a stable vertical spin: the beat of its two slowest-decaying modes.
+
+    Near the pole, :math:`\theta \approx |e_x + ie_y|` and
+    :math:`e_x + ie_y \approx \sum_k c_k e^{s_k t}` over the eigenvalues of
+    :func:`linearised_sliding_eigenvalues`; once the fastest-decaying mode has
+    died out, :math:`|e_x+ie_y|` oscillates with the beat period
+    :math:`2\pi/|\operatorname{Im}s_1 - \operatorname{Im}s_2|` of the two modes with
+    the largest real parts.
+    """
+    ev = linearised_sliding_eigenvalues(top, omega3, pole, mu)
+    return float(2.0 * np.pi / abs(ev[0].imag - ev[1].imag))
+
+
+# ----------------------------------------------------------------------------- vertical spins
+def vertical_spin_lambda(top: "TippeTop", omega3: ArrayLike, pole: int) -> NDArray:
+    r"""Jellett's λ [kg m²/s] of the vertical spin with spin ω3 at a pole: :math:`\lambda = -(\alpha - \pm1)I_3\omega_3`.
+
+    θ = 0 (``pole=+1``): :math:`(1-\alpha)I_3\omega_3`; θ = π (``pole=-1``):
+    :math:`-(1+\alpha)I_3\omega_3`.  Vectorised over ``omega3``.
+    """
+    pole = _check_pole(pole)
+    return -(top.alpha - pole) * top.I3 * np.asarray(omega3, dtype=float)
+
+
+def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
+    r"""The |λ| [kg m²/s] at which the vertical spin at a pole changes stability.
+
+    :math:`\lambda_+ = \sqrt{mgR\alpha I_3(1-\alpha)^4/(\gamma-1+\alpha)}` (θ = 0,
+    stable below), :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}`
+    (θ = π, stable above).  ``inf`` where the denominator is not positive (no
+    change of stability: θ = 0 stable for every spin if γ ≤ 1 − α, θ = π
+    unstable for every spin if γ ≥ 1 + α).
+    """
+    pole = _check_pole(pole)
+    den = top.gamma - 1.0 + top.alpha if pole == 1 else 1.0 + top.alpha - top.gamma
+    if den <= 0.0:
+        return float(np.inf)
+    return float(np.sqrt(top.mgR * top.alpha * top.I3 * (1.0 - pole * top.alpha) ** 4 / den))
+
+
+def inverted_spin_threshold(top: "TippeTop") -> float:
+    r"""Rutstam's threshold :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}` [kg m²/s] (θ = π stable above)."""
+    return vertical_spin_threshold(top, -1)
+
+
+def vertical_spin_state(top: "TippeTop", pole: int, lam: float, tilt: float) -> NDArray:
+    r"""An Euler state near the vertical spin with Jellett's integral λ, tilted by ``tilt`` [rad].
+
+    θ = tilt (``pole=+1``) or π − tilt (``pole=-1``), :math:`\dot\theta = \dot\varphi = 0`,
+    and ω3 chosen so that :math:`\lambda = -(\alpha-\cos\theta)I_3\omega_3` is the given value.
+
+    Returns
+    -------
+    ndarray, shape (6,)
+    """
+    pole = _check_pole(pole)
+    tilt = float(tilt)
+    if not 0.0 < tilt < np.pi / 2:
+        raise ValueError(f"tilt must lie in (0, pi/2), got {tilt!r}")
+    theta = tilt if pole == 1 else np.pi - tilt
+    A = top.alpha - np.cos(theta)
+    if A == 0.0:
+        raise ValueError("at this tilt alpha = cos(theta): lambda does not fix omega3")
+    return np.array([theta, 0.0, 0.0, 0.0, 0.0, -float(lam) / (A * top.I3)])
+
+
+# ----------------------------------------------------------------------------- tumbling states
+def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+    r"""The gliding-free precessions (centre of mass at rest, ω ∥ a) at inclination θ.
+
+    .. math::
+
+       \dot\varphi = \sqrt{\frac{mgR\alpha}{I_3(\alpha+(\gamma-1)\cos\theta)}},\quad
+       \omega_3 = \dot\varphi(\cos\theta-\alpha),\quad
+       \lambda = \dot\varphi[I_1\sin^2\theta + I_3(\alpha-\cos\theta)^2],
+
+    with :math:`\dot\psi = -\alpha\dot\varphi`, :math:`\dot\theta = 0` (the branch
+    φ̇ > 0, λ > 0; the mirror branch has all signs reversed).  Vectorised.
+
+    Returns
+    -------
+    phi_dot, omega3 : ndarray
+        [rad/s]; ``nan`` where :math:`\alpha + (\gamma-1)\cos\theta \le 0` (no such state).
+    lam : ndarray
+        [kg m²/s].
+    """
+    th = np.asarray(theta, dtype=float)
+    if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
+        raise ValueError("theta must lie in [0, pi]")
+    c = np.cos(th)
+    den = top.I3 * (top.alpha + (top.gamma - 1.0) * c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        phid = np.where(den > 0, np.sqrt(top.mgR * top.alpha / np.where(den > 0, den, 1.0)), np.nan)
+    w3 = phid * (c - top.alpha)
+    lam = phid * (top.I1 * np.sin(th) ** 2 + top.I3 * (top.alpha - c) ** 2)
+    return phid, w3, lam
+
+
+def _check_inverting(top: "TippeTop") -> None:
+    if not 1.0 - top.alpha < top.gamma < 1.0 + top.alpha:
+        raise ValueError(f"the top must satisfy 1 - alpha < gamma < 1 + alpha (gamma = {top.gamma:.6g}, "
+                         f"alpha = {top.alpha:.6g}) for the tumbling branch to join both poles")
+
+
+def tumbling_inclination(top: "TippeTop", lam: float) -> float:
+    r"""The θ [rad] of the tumbling state with Jellett's integral |λ| (:func:`tumbling_states`).
+
+    Requires :math:`1-\alpha<\gamma<1+\alpha` and :math:`\lambda_+ < |\lambda| < \lambda_-`,
+    and λ(θ) increasing on (0, π) (checked on a grid); solved with ``brentq``.
+
+    Raises
+    ------
+    ValueError
+        If γ is outside (1 − α, 1 + α), |λ| outside (λ+, λ−), or λ(θ) not monotonic.
+    """
+    _check_inverting(top)
+    lam = abs(float(lam))
+    lo, hi = vertical_spin_threshold(top, 1), vertical_spin_threshold(top, -1)
+    if not lo < lam < hi:
+        raise ValueError(f"|lam| = {lam:.6g} is outside ({lo:.6g}, {hi:.6g}): no tumbling state")
+    grid = np.linspace(0.0, np.pi, 2001)
+    if np.any(np.diff(tumbling_states(top, grid)[2]) <= 0):
+        raise ValueError("lambda(theta) of the tumbling branch is not increasing for this top")
+    return float(brentq(lambda th: float(tumbling_states(top, th)[2]) - lam, 0.0, np.pi, xtol=1e-15, rtol=1e-15))
+
+
+def asymptotic_inclination(top: "TippeTop", lam: float) -> float:
+    r"""The θ [rad] of the stable asymptotic state for Jellett's integral λ (1 − α < γ < 1 + α).
+
+    0 if :math:`|\lambda| < \lambda_+`, π if :math:`|\lambda| > \lambda_-`, else the
+    tumbling inclination (:func:`tumbling_inclination`).
+    """
+    _check_inverting(top)
+    lam = abs(float(lam))
+    if lam <= vertical_spin_threshold(top, 1):
+        return 0.0
+    if lam >= vertical_spin_threshold(top, -1):
+        return float(np.pi)
+    return tumbling_inclination(top, lam)

@@ -1,0 +1,230 @@
+"""Asymptotic states of the sliding top: linearisation, thresholds, tumbling states, conservation laws."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import assume, given, settings, strategies as st
+
+from conftest import SLOW_PHASES, euler_states, tops
+from ttlib import DEFAULT_TOP
+from ttlib import asymptotics as A
+from ttlib.sliding import simulate_sliding, sliding_kernel
+
+
+def inverting(top) -> bool:
+    return 1.0 - top.alpha + 0.02 < top.gamma < 1.0 + top.alpha - 0.02
+
+
+# ----------------------------------------------------------------------------- linearisation
+def _kernel_jacobian(top, omega3, pole, mu):
+    """Central differences of the full sliding kernel (exact normal force) in (e_x, e_y, w_x, w_y, v_x, v_y)."""
+    f = sliding_kernel(top, mu)
+    scales = np.array([1.0, 1.0, abs(omega3), abs(omega3), top.R * abs(omega3), top.R * abs(omega3)]) * 1e-6
+
+    def rhs(X):
+        ex, ey, wx, wy, vx, vy = X
+        ez = pole * np.sqrt(1 - ex**2 - ey**2)
+        wz = (omega3 - wx * ex - wy * ey) / ez
+        state = [wx, wy, wz, ex, ey, ez, 1.0, 0.0, 0.0, 0.0, 0.0, vx, vy]
+        d = np.array(f(state)[0])
+        return np.array([d[3], d[4], d[0], d[1], d[11], d[12]])
+
+    J = np.empty((6, 6))
+    for k in range(6):
+        h = np.zeros(6)
+        h[k] = scales[k]
+        J[:, k] = (rhs(h) - rhs(-h)) / (2 * scales[k])
+    return J
+
+
+@settings(phases=SLOW_PHASES, max_examples=10)
+@given(top=tops(), w=st.floats(0.5, 20.0), mu=st.floats(0.0, 2.0), pole=st.sampled_from([1, -1]))
+def test_symbolic_linearisation_equals_kernel_jacobian(top, w, mu, pole):
+    """The sympy Jacobian (g_n = mg) equals finite differences of the sliding kernel (exact g_n)."""
+    omega3 = w * np.sqrt(top.g / top.R)
+    J_sym, _, s = A.symbolic_linearisation(pole)
+    f = sp.lambdify([s[k] for k in ("m", "R", "alpha", "I1", "I3", "g", "mu", "omega3")], J_sym, "numpy")
+    J = np.array(f(top.m, top.R, top.alpha, top.I1, top.I3, top.g, mu, omega3), dtype=float)
+    Jfd = _kernel_jacobian(top, omega3, pole, mu)
+    assert np.allclose(J, Jfd, rtol=1e-5, atol=1e-6 * np.abs(J).max())
+
+
+@settings(max_examples=15)
+@given(top=tops(), w=st.floats(0.5, 20.0), mu=st.floats(0.01, 2.0), pole=st.sampled_from([1, -1]))
+def test_complex_matrix_reproduces_real_spectrum(top, w, mu, pole):
+    """The eigenvalues of the 6x6 real Jacobian are those of the complex 3x3 matrix and their conjugates."""
+    omega3 = w * np.sqrt(top.g / top.R)
+    M = A.linearised_sliding_matrix(top, omega3, pole, mu)
+    Jr = np.block([[M.real, -M.imag], [M.imag, M.real]])      # (Re xi, Im xi) ordering
+    ev6 = np.sort_complex(np.linalg.eigvals(Jr))
+    ev3 = np.linalg.eigvals(M)
+    both = np.sort_complex(np.concatenate([ev3, ev3.conj()]))
+    assert np.allclose(ev6, both, rtol=1e-8, atol=1e-8 * np.abs(ev3).max())
+
+
+@pytest.mark.parametrize("params", [
+    dict(m=sp.Rational(1, 50), R=sp.Rational(1, 50), alpha=sp.Rational(3, 10), I3=sp.Rational(8, 1000000),
+         I1=sp.Rational(94, 100) * sp.Rational(8, 1000000), g=sp.Rational(981, 100), mu=sp.Rational(3, 10)),
+    dict(m=sp.Rational(1, 3), R=sp.Rational(1, 7), alpha=sp.Rational(1, 2), I3=sp.Rational(1, 90),
+         I1=sp.Rational(1, 80), g=sp.Rational(10), mu=sp.Rational(2))])
+def test_threshold_is_root_on_imaginary_axis(params):
+    """p(i w) = 0 exactly at the threshold spin with w = omega_z/(1 -+ alpha) (exact rational parameters)."""
+    for pole in (1, -1):
+        _, M, s = A.symbolic_linearisation(pole)
+        subs = {s[k]: v for k, v in params.items()}
+        lam_thr2 = (params["m"] * params["g"] * params["R"] * params["alpha"] * params["I3"]
+                    * (1 - pole * params["alpha"]) ** 4
+                    / (pole * (params["I1"] / params["I3"] - 1) + params["alpha"]))
+        w3 = pole * sp.sqrt(lam_thr2) / ((1 - pole * params["alpha"]) * params["I3"])  # omega_z = |...|
+        varpi = pole * w3 / (1 - pole * params["alpha"])                              # omega_z/(1 -+ alpha)
+        x = sp.Symbol("x")
+        p = M.subs(subs).subs(s["omega3"], w3).charpoly(x).as_expr()
+        assert sp.expand(p.subs(x, sp.I * varpi)) == 0
+        # and not at a neighbouring spin (the test can fail)
+        p2 = M.subs(subs).subs(s["omega3"], w3 * sp.Rational(11, 10)).charpoly(x).as_expr()
+        assert sp.expand(p2.subs(x, sp.I * varpi * sp.Rational(11, 10))) != 0
+
+
+@settings(max_examples=20)
+@given(top=tops(), mu=st.floats(0.05, 2.0), pole=st.sampled_from([1, -1]))
+def test_stability_changes_at_threshold(top, mu, pole):
+    """Largest real part < 0 just on the stable side of lambda_+- and > 0 just on the other side."""
+    assume(inverting(top))
+    lt = A.vertical_spin_threshold(top, pole)
+    rates = []
+    for f in (0.97, 1.03):
+        omega3 = f * lt / ((1 - pole * top.alpha) * top.I3) * pole
+        assert np.isclose(abs(A.vertical_spin_lambda(top, omega3, pole)), f * lt)
+        rates.append(A.linearised_sliding_eigenvalues(top, omega3, pole, mu)[0].real)
+    below, above = rates
+    if pole == 1:
+        assert below < 0 < above
+    else:
+        assert above < 0 < below
+
+
+def test_thresholds_infinite_outside_the_inverting_range():
+    t1 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=0.6 * 8e-6, I3=8e-6)   # gamma < 1 - alpha
+    assert A.vertical_spin_threshold(t1, 1) == np.inf
+    t2 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=1.4 * 8e-6, I3=8e-6)   # gamma > 1 + alpha
+    assert A.inverted_spin_threshold(t2) == np.inf
+    # no change of stability: theta = 0 stays stable, theta = pi unstable, at all spins
+    for w in (5.0, 50.0, 500.0):
+        assert A.linearised_sliding_eigenvalues(t1, w, 1, 0.3)[0].real < 0
+        assert A.linearised_sliding_eigenvalues(t2, w, -1, 0.3)[0].real > 0
+
+
+@pytest.mark.parametrize("pole, f, mu, t_end, stable", [
+    (-1, 0.85, 0.3, 2.0, False), (-1, 1.15, 0.3, 6.0, True),
+    (1, 0.7, 1.0, 4.0, True), (1, 1.3, 1.0, 4.0, False)])
+def test_threshold_against_sliding_simulation(pole, f, mu, t_end, stable):
+    """Tilted 0.02 rad off the vertical spin: the tilt dies out on the stable side and grows on the other."""
+    top = DEFAULT_TOP
+    lam = f * A.vertical_spin_threshold(top, pole)
+    y0 = A.vertical_spin_state(top, pole, lam, 0.02)
+    tr = simulate_sliding(top, y0, np.linspace(0, t_end, 401), mu, rtol=1e-10, atol=1e-12)
+    assert tr.contact_lost_at is None and tr.singular_at is None
+    tilt = np.abs(np.arcsin(np.hypot(tr.e3[:, 0], tr.e3[:, 1])))
+    late = tilt[-40:].max()
+    if stable:
+        assert late < 0.25 * 0.02
+    else:
+        assert late > 3 * 0.02
+
+
+def test_pole_wobble_period_against_simulation():
+    """Near the stable inverted spin the wobble period of theta is the beat of the two slowest modes."""
+    top = DEFAULT_TOP
+    lam = 1.3 * A.inverted_spin_threshold(top)
+    y0 = A.vertical_spin_state(top, -1, lam, 0.01)
+    tr = simulate_sliding(top, y0, np.arange(0, 6.0, 5e-4), 0.3, rtol=1e-10, atol=1e-12)
+    from ttlib.inversion import wobble_cycles
+    cyc = wobble_cycles(tr.t, tr.theta)
+    late = cyc.period[cyc.t_start > 3.0]
+    pred = A.pole_wobble_period(top, tr.omega3[-1], -1, 0.3)
+    assert np.allclose(late, pred, rtol=0.02)
+
+
+# ----------------------------------------------------------------------------- tumbling states
+@settings(phases=SLOW_PHASES, max_examples=8)
+@given(top=tops(), theta=st.floats(0.2, np.pi - 0.2), mu=st.floats(0.05, 1.0))
+def test_tumbling_states_are_gliding_free_solutions(top, theta, mu):
+    """From a tumbling state the sliding top keeps theta, E, g_n = mg and v_A = 0 (friction does no work)."""
+    phid, w3, lam = A.tumbling_states(top, theta)
+    assume(np.isfinite(phid))
+    y0 = np.array([theta, 0.0, 0.0, 0.0, float(phid), float(w3)])
+    T = 10 * 2 * np.pi / phid
+    tr = simulate_sliding(top, y0, np.linspace(0, T, 50), mu, v0=[0.0, 0.0])
+    vscale = top.R * np.abs(tr.omega).max()
+    assert np.abs(tr.sliding_velocity).max() < 1e-7 * vscale
+    assert np.abs(tr.theta - theta).max() < 1e-7
+    assert np.allclose(tr.normal_force, top.m * top.g, rtol=1e-7)
+    assert np.allclose(tr.lam, lam, rtol=1e-9)
+    assert np.abs(tr.E - tr.E[0]).max() < 1e-9 * tr.E[0]
+
+
+def test_tumbling_branch_joins_the_thresholds():
+    top = DEFAULT_TOP
+    _, _, lam = A.tumbling_states(top, np.array([0.0, np.pi]))
+    assert np.isclose(lam[0], A.vertical_spin_threshold(top, 1), rtol=1e-12)
+    assert np.isclose(lam[1], A.inverted_spin_threshold(top), rtol=1e-12)
+    th = A.tumbling_inclination(top, 0.5 * (lam[0] + lam[1]))
+    assert np.isclose(A.tumbling_states(top, th)[2], 0.5 * (lam[0] + lam[1]), rtol=1e-12)
+
+
+def test_asymptotic_inclination_against_long_simulation():
+    """Below the inversion threshold the sliding top ends on the predicted tumbling state."""
+    top = DEFAULT_TOP
+    tr = simulate_sliding(top, [0.1, 0, 0, 0, 0, 60.0], np.linspace(0, 30, 301), 0.3, rtol=1e-10, atol=1e-12)
+    pred = A.asymptotic_inclination(top, tr.lam[0])
+    assert 0 < pred < np.pi
+    assert abs(tr.theta[-1] - pred) < 1e-3
+    assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_threshold(top, 1)) == 0.0
+    assert A.asymptotic_inclination(top, 2 * A.inverted_spin_threshold(top)) == np.pi
+
+
+# ----------------------------------------------------------------------------- conservation laws
+@settings(phases=SLOW_PHASES, max_examples=10)
+@given(top=tops(), data=st.data(), mu=st.floats(0.0, 1.0))
+def test_lambda_conserved_energy_decreasing(top, data, mu):
+    """lam constant to integration accuracy; E(t) - E(0) = -int mu g_n |v_A|^2 dt, hence non-increasing."""
+    y0 = data.draw(euler_states(top))
+    T = 0.5 * np.sqrt(top.R / top.g)
+    try:
+        tr = simulate_sliding(top, y0, np.linspace(0, T, 801), mu)
+    except ValueError:          # an initial state that leaves the plane or is singular: not this test's subject
+        assume(False)
+    assume(tr.t.size > 20)
+    scale = max(abs(tr.lam[0]), top.I3 * np.abs(tr.omega[0]).max(), top.I3 * np.sqrt(top.g / top.R))
+    assert np.abs(tr.lam - tr.lam[0]).max() <= 1e-10 * scale
+    dissipation = mu * tr.normal_force * np.sum(tr.sliding_velocity**2, axis=1)
+    assert np.all(dissipation >= 0)
+    from scipy.integrate import cumulative_simpson
+    lost = cumulative_simpson(dissipation, x=tr.t, initial=0.0)
+    E_scale = abs(tr.E[0]) + top.I3 * np.abs(tr.omega[0]).max() ** 2
+    assert np.allclose(tr.E - tr.E[0], -lost, atol=1e-6 * E_scale)
+    assert np.all(np.diff(tr.E) <= 1e-11 * E_scale)
+
+
+# ----------------------------------------------------------------------------- errors
+def test_errors():
+    top = DEFAULT_TOP
+    with pytest.raises(ValueError, match="pole must be"):
+        A.linearised_sliding_eigenvalues(top, 10.0, 0, 0.3)
+    with pytest.raises(ValueError, match="pole must be"):
+        A.vertical_spin_threshold(top, True)
+    with pytest.raises(ValueError, match="mu must be"):
+        A.linearised_sliding_matrix(top, 10.0, 1, -1.0)
+    with pytest.raises(ValueError, match="tilt must lie"):
+        A.vertical_spin_state(top, 1, 1e-4, 2.0)
+    with pytest.raises(ValueError, match="theta must lie"):
+        A.tumbling_states(top, 4.0)
+    with pytest.raises(ValueError, match="outside"):
+        A.tumbling_inclination(top, 10 * A.inverted_spin_threshold(top))
+    bad = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=0.6 * 8e-6, I3=8e-6)
+    with pytest.raises(ValueError, match="1 - alpha < gamma"):
+        A.asymptotic_inclination(bad, 1e-4)
+    with pytest.raises(ValueError, match="alpha = cos"):
+        A.vertical_spin_state(DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=np.cos(0.3), I1=8e-6, I3=8e-6),
+                              1, 1e-4, 0.3)
