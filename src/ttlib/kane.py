@@ -37,6 +37,7 @@ from typing import Mapping, Sequence
 
 import sympy as sp
 
+from .derivation_cache import cached
 from .symbolic import I1, I3, R, alpha, g, m
 
 __all__ = ["kane_system", "kane_accelerations", "kane_accelerations_numeric",
@@ -134,8 +135,15 @@ def _plain_system() -> tuple[sp.Matrix, sp.Matrix]:
 
     The rows are the three dynamical equations and the time derivatives of the
     two velocity constraints; the unknowns are
-    :math:`(\dot u_1, \dot u_2, \dot u_3, \dot u_4, \dot u_5)`.
+    :math:`(\dot u_1, \dot u_2, \dot u_3, \dot u_4, \dot u_5)`.  Read from
+    the on-disk cache (:mod:`ttlib.derivation_cache`) when it is current.
     """
+    M, F = cached("kane_plain_system", _derive_plain_system, depends=(kane_system, plain_symbols))
+    return M, F
+
+
+def _derive_plain_system() -> tuple[sp.Matrix, sp.Matrix]:
+    """Fresh derivation behind :func:`_plain_system` (no cache)."""
     S = kane_system()
     kane, to_plain = S["kane"], S["to_plain"]
     M = kane.mass_matrix.applyfunc(to_plain)
@@ -160,7 +168,14 @@ def kane_accelerations() -> dict:
         ``{"theta_ddot", "phi_ddot", "omega3_dot"}`` in the symbols
         ``theta, theta_dot, phi_dot, omega_3`` (also returned under
         ``"symbols"``, in that order) and ``m, R, alpha, I_1, I_3, g``.
+        Read from the on-disk cache when it is current.
     """
+    return cached("kane_accelerations", _derive_kane_accelerations,
+                  depends=(kane_system, plain_symbols, _derive_plain_system))
+
+
+def _derive_kane_accelerations() -> dict:
+    """Fresh derivation behind :func:`kane_accelerations` (no cache)."""
     P = plain_symbols()
     M, F = _plain_system()
     at0 = {P["varphi"]: 0, P["psi"]: 0}

@@ -25,6 +25,8 @@ from functools import lru_cache
 
 import sympy as sp
 
+from .derivation_cache import cached
+
 __all__ = [
     "t", "m", "R", "alpha", "I1", "I3", "g",
     "theta", "phi", "psi", "omega3",
@@ -85,12 +87,21 @@ def vector_equation_components() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 def euler_accelerations() -> dict[str, sp.Expr]:
     r"""The coordinate equations, solved for the highest derivatives.
 
+    Read from the on-disk cache (:mod:`ttlib.derivation_cache`) when it is
+    current, otherwise derived by :func:`_derive_euler_accelerations` (~5 s).
+
     Returns
     -------
     dict
         ``{"theta_ddot": ..., "phi_ddot": ..., "omega3_dot": ...}`` in terms of
         the plain symbols ``th, thd, phd, w3`` (θ, θ̇, φ̇, ω3) and the parameters.
     """
+    return cached("symbolic_euler_accelerations", _derive_euler_accelerations,
+                  depends=_EULER_DEPENDS)
+
+
+def _derive_euler_accelerations() -> dict[str, sp.Expr]:
+    """Fresh derivation behind :func:`euler_accelerations` (no cache)."""
     th, thd, phd, w3 = sp.symbols("theta theta_dot phi_dot omega_3", real=True)
     thdd, phdd, w3d = sp.symbols("theta_ddot phi_ddot omega3_dot", real=True)
     subs = [
@@ -108,6 +119,10 @@ def euler_accelerations() -> dict[str, sp.Expr]:
         "omega3_dot": sp.simplify(sol[w3d]),
         "symbols": (th, thd, phd, w3),
     }
+
+
+#: functions whose source enters the cache fingerprint of the accelerations
+_EULER_DEPENDS = (frame_vectors, _frame_derivative, vector_equation_components)
 
 
 def paper_component_equations() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
@@ -177,7 +192,15 @@ def integral_time_derivatives() -> dict[str, sp.Expr]:
     r"""dD/dt, dλ/dt, dE/dt on rolling motions, simplified: each is identically zero.
 
     The second derivatives are eliminated with :func:`euler_accelerations`.
+    Read from the on-disk cache when current, otherwise derived by
+    :func:`_derive_integral_time_derivatives` (~15 s).
     """
+    return cached("symbolic_integral_time_derivatives", _derive_integral_time_derivatives,
+                  depends=_EULER_DEPENDS + (_derive_euler_accelerations, integral_expressions))
+
+
+def _derive_integral_time_derivatives() -> dict[str, sp.Expr]:
+    """Fresh derivation behind :func:`integral_time_derivatives` (no cache)."""
     acc = euler_accelerations()
     th, thd, phd, w3 = acc["symbols"]
     subs = [

@@ -1,0 +1,1269 @@
+r"""Every displayed formula of the paper, checked: the errata list as data.
+
+One :class:`Erratum` record per displayed formula (or computable claim) of
+Glad, Petersson and Rauch-Wojciechowski, *Phase space of rolling solutions of
+the tippe top*, SIGMA 3 (2007) 041.  Each record carries the formula as
+printed, the corrected formula where it is wrong, the verdict, how it was
+checked, and a ``check`` function that recomputes the evidence
+(:class:`ttlib.errata_checks.Evidence`).
+
+The reference for the checks is the independent Kane derivation
+(:mod:`ttlib.kane`, via :mod:`ttlib.errata_checks`) evaluated at exact
+rational states; polynomial claims are checked with exact polynomial
+arithmetic (sympy), the Lagrange top with its Lagrangian.  The tests
+(``tests/test_errata.py``) and the appendix of the book read this list.
+
+Verdicts: ``"correct"``, ``"wrong"`` (a corrected form is given and agrees),
+``"claim holds"``, ``"claim fails"`` (a corrected claim is given and holds).
+"""
+from __future__ import annotations
+
+import os
+import random
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Callable
+
+import sympy as sp
+
+from . import errata_checks as X
+from .errata_checks import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+
+__all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
+           "markdown_table", "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels"]
+
+VERDICTS = ("correct", "wrong", "claim holds", "claim fails")
+
+#: the paper's LaTeX source (override with the environment variable TTLIB_PAPER_TEX)
+PAPER_TEX = Path(os.environ.get("TTLIB_PAPER_TEX",
+                                "/work/shared/paper/glad-petersson-rauch-wojciechowski-2007.tex"))
+
+#: the equation labels of the paper (what :func:`paper_equation_labels` finds in the source)
+PAPER_EQUATION_LABELS = frozenset({
+    "eq:TTnewtondyn", "eq:TTnewton", "eq:TTdynamic", "submanifold", "eq:submanifold1",
+    "eq:submanifold2", "eq:submanifold3", "eq:proprTT", "eq:eq2prop1", "eq:eq3prop1",
+    "eq:firstcomp", "eq:secondcomp", "eq:thirdcomp", "eq:theequations", "eq:ttmacddtheta",
+    "eq:ttmacddphi", "eq:ttmacdomega", "eq:deriverouth", "eq:constmotionrTT", "eq:routh",
+    "eq:jellett", "eq:energy", "eq:sepeq", "eq:constmotionHST"})
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One displayed formula or computable claim of the paper and its check.
+
+    Attributes
+    ----------
+    id : str
+        Short unique identifier (lower case, digits, hyphens); the appendix
+        section of a wrong formula has the MyST label ``errata-<id>``.
+    section : str
+        Section of the paper (number and title).
+    label : str
+        Equation label(s), list case, or ``"inline"`` / ``"display"``.
+    locator : str
+        Where exactly (a few words).
+    description : str
+        What the formula says.
+    printed : str
+        LaTeX as printed.
+    corrected : str or None
+        Corrected LaTeX (None when the printed form is correct).
+    verdict : str
+        One of :data:`VERDICTS`.
+    method : str
+        How it was checked.
+    check : callable
+        ``check() -> Evidence``, recomputes the evidence.
+    tex_labels : tuple of str
+        The paper's ``\label`` names covered by this record.
+    note : str
+        Remarks (consequences, harmless slips).
+    """
+
+    id: str
+    section: str
+    label: str
+    locator: str
+    description: str
+    printed: str
+    corrected: str | None
+    verdict: str
+    method: str
+    check: Callable[[], Evidence] = field(repr=False, compare=False)
+    tex_labels: tuple[str, ...] = ()
+    note: str = ""
+
+    def __post_init__(self) -> None:
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"verdict: must be one of {VERDICTS}, got {self.verdict!r}")
+        if not re.fullmatch(r"[a-z0-9]+(-[a-z0-9]+)*", self.id):
+            raise ValueError(f"id: must be lower-case words joined by hyphens, got {self.id!r}")
+        if (self.verdict in ("wrong", "claim fails")) != (self.corrected is not None):
+            raise ValueError("corrected: required exactly for the verdicts 'wrong' and 'claim fails'")
+
+    @property
+    def is_erratum(self) -> bool:
+        """True when the paper's formula or claim is wrong."""
+        return self.verdict in ("wrong", "claim fails")
+
+
+# =========================================================================== methods
+EXACT = "exact rational arithmetic at 6 random states of the Kane derivation (ttlib.kane)"
+EXACT_SQRT = ("exact arithmetic with square roots (compared to 50 digits) at 6 random states "
+              "of the Kane derivation (ttlib.kane)")
+POLY = "exact polynomial arithmetic (sympy) at random rational parameters"
+LAGR = "from the Lagrangian with sympy, exact at 6 random rational states"
+SLIDE = ("exact rational arithmetic with random sliding data (v_A, F) at 6 states, "
+         "using the equations of motion (TTnewtondyn)")
+
+
+# =========================================================================== helpers
+def _oxa_dot(c: Ctx) -> sp.Matrix:
+    r""":math:`\frac{d}{dt}(\omega\times a)`."""
+    return cross(c.omega_dot, c.a) + cross(c.omega, c.a_dot)
+
+
+def _lam(c: Ctx) -> sp.Expr:
+    """Jellett's integral, coordinate form (conserved: see record sec3-jellett)."""
+    return c.I1 * c.phd * c.s**2 - (c.alpha - c.c) * c.I3 * c.w3
+
+
+def _D(c: Ctx) -> sp.Expr:
+    return c.I3 * c.w3 * sp.sqrt(c.d)
+
+
+def _dfun(c: Ctx, z):
+    return c.gamma + c.beta * (c.alpha - z) ** 2 + c.beta * c.gamma * (1 - z**2)
+
+
+def _V_sepeq(c: Ctx, z, D, lam):
+    """The paper's V(z, D, lambda), equation (sepeq), as printed."""
+    d = _dfun(c, z)
+    M = lam * sp.sqrt(d) + (c.alpha - z) * D
+    b, gm = c.beta, c.gamma
+    return c.m * c.g * c.R * (1 - c.alpha * z) + 1 / (2 * c.I3 * d) * (
+        M**2 * (b * (c.alpha - z) ** 2 + gm) / (gm**2 * (1 - z**2))
+        + D**2 * (b * (1 - z**2) + 1) + 2 * D * b * (c.alpha - z) * M / gm)
+
+
+def _g_sepeq(c: Ctx, z):
+    return sp.Rational(1, 2) * c.I3 * (c.beta * ((c.alpha - z) ** 2 + 1 - z**2) + c.gamma)
+
+
+def _V_ref(c: Ctx) -> sp.Expr:
+    """V at the state: Kane's energy with theta_dot = 0."""
+    return energy_at(c.params, c.theta, 0, c.phd, c.w3)
+
+
+def _g_ref(c: Ctx) -> sp.Expr:
+    """g at the state: coefficient of theta_dot^2 in Kane's energy."""
+    return energy_at(c.params, c.theta, 1, c.phd, c.w3) - _V_ref(c)
+
+
+def _with_rates(c: Ctx, phd, w3) -> Ctx:
+    """A shallow copy of ``c`` with other rates (no new accelerations: only for energy-type checks)."""
+    new = object.__new__(Ctx)
+    new.__dict__.update(c.__dict__)
+    new.phd, new.w3 = phd, w3
+    return new
+
+
+def _states_lambda0() -> tuple[Ctx, ...]:
+    """States with lambda = 0 (phi_dot from Jellett's integral)."""
+    return tuple(_with_rates(c, (c.alpha - c.c) * c.I3 * c.w3 / (c.I1 * c.s**2), c.w3) for c in contexts())
+
+
+def _states_D0() -> tuple[Ctx, ...]:
+    """States with D = 0 (omega_3 = 0)."""
+    return tuple(_with_rates(c, c.phd, 0) for c in contexts())
+
+
+def _states_both0() -> tuple[Ctx, ...]:
+    return tuple(_with_rates(c, 0, 0) for c in contexts())
+
+
+# --------------------------------------------------------------------------- sliding data
+@lru_cache(maxsize=None)
+def _sliding_data() -> tuple[dict, ...]:
+    """Random sliding data at the exact states: v_A (horizontal), F_f (horizontal), g_n, and the rates they imply."""
+    rng = random.Random(41)
+    out = []
+    for c in contexts():
+        r = lambda: sp.Rational(rng.randint(-999, 999), 1000)  # noqa: E731
+        vA = sp.Matrix([r(), r(), 0])
+        Ff = sp.Matrix([r(), r(), 0]) * c.m * c.g
+        gn = c.m * c.g * sp.Rational(rng.randint(100, 2000), 1000)
+        F = gn * c.zhat + Ff
+        vCM = vA - cross(c.omega, c.a)
+        vCM_dot = (F - c.m * c.g * c.zhat) / c.m             # (TTnewton)
+        L_dot = cross(c.a, F)                                 # (TTdynamic)
+        Edot = c.m * dot(vCM, vCM_dot) + dot(c.omega, L_dot) + c.m * c.g * dot(vCM, c.zhat)
+        out.append({"c": c, "vA": vA, "Ff": Ff, "gn": gn, "F": F, "vCM": vCM, "L_dot": L_dot, "Edot": Edot})
+    return tuple(out)
+
+
+def _compare_sliding(printed, corrected=None, detail=""):
+    data = _sliding_data()
+    rp = max(X.residual(printed(s), s["Edot"]) for s in data)
+    rc = None if corrected is None else max(X.residual(corrected(s), s["Edot"]) for s in data)
+    return Evidence(rp <= X.TOL, None if rc is None else rc <= X.TOL, rp, rc, len(data), detail)
+
+
+# --------------------------------------------------------------------------- Lagrange top
+@lru_cache(maxsize=None)
+def _lt_symbols():
+    th, thd, phd, psd = sp.symbols("theta theta_dot phi_dot psi_dot", real=True)
+    I1, I3, mgl = sp.symbols("I_1 I_3 mgl", positive=True)
+    Lag = (sp.Rational(1, 2) * I1 * (thd**2 + phd**2 * sp.sin(th) ** 2)
+           + sp.Rational(1, 2) * I3 * (psd + phd * sp.cos(th)) ** 2 - mgl * sp.cos(th))
+    return {"th": th, "thd": thd, "phd": phd, "psd": psd, "I1": I1, "I3": I3, "mgl": mgl, "Lag": Lag}
+
+
+@lru_cache(maxsize=None)
+def _lt_states(n: int = 6, poles: bool = False) -> tuple[dict, ...]:
+    rng = random.Random(1976 + poles)
+    S = _lt_symbols()
+    out = []
+    for i in range(n):
+        q = lambda lo, hi: sp.Rational(rng.randint(lo, hi), 100)  # noqa: E731
+        I3 = q(10, 200)
+        vals = {S["I1"]: I3 * q(50, 300) / 100, S["I3"]: I3, S["mgl"]: q(-200, 200),
+                S["thd"]: q(-300, 300), S["phd"]: q(-300, 300), S["psd"]: q(-900, 900)}
+        if poles:
+            vals[S["th"]] = sp.S.Zero if i % 2 == 0 else sp.pi
+        else:
+            t = sp.Rational(rng.randint(1, 40), rng.randint(1, 40))
+            vals[S["th"]] = sp.acos((1 - t**2) / (1 + t**2))
+        out.append(vals)
+    return tuple(out)
+
+
+def _lt_compare(reference, printed, corrected=None, poles=False, detail=""):
+    states = _lt_states(poles=poles)
+    S = _lt_symbols()
+
+    def ev(f, v):
+        return [sp.sympify(e).xreplace(v) for e in f(S)]
+    rp = max(X.residual(ev(printed, v), ev(reference, v)) for v in states)
+    rc = None if corrected is None else max(X.residual(ev(corrected, v), ev(reference, v)) for v in states)
+    return Evidence(rp <= X.TOL, None if rc is None else rc <= X.TOL, rp, rc, len(states), detail)
+
+
+def _lt_integrals(S):
+    """L3 = dL/dpsi_dot, Lz = dL/dphi_dot, E = sum qdot dL/dqdot - L (Noether / Legendre)."""
+    Lag = S["Lag"]
+    L3 = sp.diff(Lag, S["psd"])
+    Lz = sp.diff(Lag, S["phd"])
+    E = sum(v * sp.diff(Lag, v) for v in (S["thd"], S["phd"], S["psd"])) - Lag
+    return L3, Lz, E
+
+
+# =========================================================================== the checks
+# --- section 1 / 2: vectors ----------------------------------------------------------
+
+def _chk_intro_jellett():
+    return compare(_lam, lambda c: -dot(c.L, c.a), lambda c: -dot(c.L, c.a) / c.R,
+                   detail="-L.a and -L.a/R against I1 phi_dot sin^2(theta) - (alpha - cos theta) I3 omega3")
+
+
+def _chk_intro_energy_rate():
+    return _compare_sliding(lambda s: dot(s["vA"], s["Ff"]),
+                            detail="dE/dt = m v_CM.dv_CM/dt + omega.dL/dt + m g v_CM.zhat with "
+                                   "F = g_n zhat + F_f (vertical reaction, horizontal friction) against v_A.F_f")
+
+
+def _chk_omega_ref():
+    ref = lambda c: (cross(c.e1, c.e1_dot) + cross(c.e2, c.e2_dot) + cross(c.e3, c.e3_dot)) / 2  # noqa: E731
+    return compare(ref, lambda c: -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3,
+                   detail="frame angular velocity (1/2) sum e_i x de_i/dt of the frame (phi, theta) in the Kane model")
+
+
+def _omega_ref(c):
+    return -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3
+
+
+def _chk_omega():
+    return compare(lambda c: (c.omega, c.omega),
+                   lambda c: (_omega_ref(c) + c.psd * c.e3,
+                              -c.phd * c.s * c.e1 + c.thd * c.e2 + (c.psd + c.phd * c.c) * c.e3),
+                   detail="both forms against Kane's angular velocity B.ang_vel_in(N)")
+
+
+def _chk_frame_derivatives():
+    def printed(c):
+        w = _omega_ref(c)
+        return (cross(w, c.e1), c.phd * c.c * c.e2 - c.thd * c.e3,
+                cross(w, c.e2), -c.phd * c.c * c.e1 - c.phd * c.s * c.e3,
+                cross(w, c.e3), cross(c.omega, c.e3), c.thd * c.e1 + c.phd * c.s * c.e2)
+    return compare(lambda c: (c.e1_dot, c.e1_dot, c.e2_dot, c.e2_dot, c.e3_dot, c.e3_dot, c.e3_dot), printed,
+                   detail="every member against the time derivatives of the frame vectors")
+
+
+def _P3(c):
+    return c.e3 * c.e3.T
+
+
+def _chk_inertia_inverse():
+    return compare(lambda c: c.Imat.inv(),
+                   lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1,
+                   detail="against the matrix inverse of I1 1 + (I3 - I1) e3 e3^T")
+
+
+def _chk_newton_euler():
+    return compare(lambda c: c.L_dot, lambda c: cross(c.a, c.m * c.vC_dot + c.m * c.g * c.zhat),
+                   detail="with F defined by (TTnewton), F = m dv_CM/dt + m g zhat, "
+                          "(TTdynamic) dL/dt = a x F holds on Kane's motions")
+
+
+def _chk_axis_equation():
+    def printed(c):
+        Iinv = (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1
+        return (cross(c.omega, c.e3), cross(Iinv * c.L, c.e3),
+                cross((c.L - (c.I3 - c.I1) / c.I3 * dot(c.L, c.e3) * c.e3) / c.I1, c.e3),
+                cross(c.L, c.e3) / c.I1)
+    return compare(lambda c: (c.e3_dot,) * 4, printed, detail="every member of the chain against d(e3)/dt")
+
+
+def _chk_vertical_constraint():
+    def printed(c):
+        oxad = _oxa_dot(c)
+        sdd = c.vC_dot
+        return (dot(c.zhat, sdd + oxad),
+                dot(c.zhat, c.F - c.m * c.g * c.zhat + c.m * oxad),
+                dot(c.zhat, c.F - c.m * c.g * c.zhat + c.m * oxad))
+    return compare(lambda c: (0, 0, 0), printed,
+                   detail="each member (with F = F_R, F_f = 0 when rolling) vanishes on Kane's motions")
+
+
+def _chk_normal_force():
+    return compare(lambda c: dot(c.zhat, c.F), lambda c: c.m * c.g - c.m * dot(c.zhat, _oxa_dot(c)),
+                   detail="against the vertical component of F = m dv_CM/dt + m g zhat")
+
+
+def _chk_submanifold():
+    def printed(c):
+        oxad = _oxa_dot(c)
+        vA_dot = c.vC_dot + oxad
+        return (c.m * (vA_dot - oxad) - (c.F - c.m * c.g * c.zhat),
+                c.L_dot - cross(c.a, c.m * c.g * c.zhat + c.m * vA_dot - c.m * oxad),
+                cross(_omega_ref(c), c.e3) - c.e3_dot, cross(c.omega, c.e3) - c.e3_dot,
+                cross(c.L, c.e3) / c.I1 - c.e3_dot,
+                c.vC + cross(c.omega, c.a), vA_dot)
+    return compare(lambda c: (sp.zeros(3, 1),) * 7, printed,
+                   detail="residuals of (submanifold1)-(submanifold3), v_A and dv_A/dt on Kane's motions")
+
+
+def _chk_prop1():
+    def printed(c):
+        oxad = _oxa_dot(c)
+        return (cross(c.a, c.m * c.g * c.zhat - c.m * oxad), cross(c.omega, c.e3),
+                -c.m * oxad + c.m * c.g * c.zhat)
+    return compare(lambda c: (c.L_dot, c.e3_dot, c.F), printed,
+                   detail="d(I omega)/dt, d(e3)/dt and the contact force of Kane's motions")
+
+
+# --- section 3 ------------------------------------------------------------------------
+
+def _chk_frame_components():
+    return compare(lambda c: (c.zhat, c.a, c.omega),
+                   lambda c: (-c.s * c.e1 + c.c * c.e3, c.R * (c.s * c.e1 + (c.alpha - c.c) * c.e3),
+                              -c.phd * c.s * c.e1 + c.thd * c.e2 + c.w3 * c.e3),
+                   detail="zhat, a = R(alpha e3 - zhat) and omega of the Kane model")
+
+
+def _comp1(c):
+    s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
+    return (c.I3 * c.w3 * c.thd - 2 * c.I1 * c.phd * c.thd * cc - c.I1 * c.phdd * s
+            + mR2 * A * (-c.phdd * s * A - 2 * c.phd * c.thd * cc * A - c.w3d * s - c.w3 * c.thd * cc))
+
+
+def _comp2(c):
+    s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
+    return (c.I1 * c.thdd - c.I1 * c.phd**2 * s * cc + c.I3 * c.w3 * c.phd * s
+            + mR2 * s * (c.thd**2 * c.alpha + c.w3 * c.phd * s**2 + c.thdd * s + c.phd**2 * s**2 * A)
+            + mR2 * A * (c.thdd * A - c.phd * c.w3 * s * cc - c.phd**2 * s * cc * A)
+            + c.alpha * c.m * c.g * c.R * s)
+
+
+def _comp3(c):
+    s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
+    return c.I3 * c.w3d + mR2 * s * (2 * c.phd * c.thd * cc * A + c.phdd * s * A + c.w3d * s + c.w3 * c.thd * cc)
+
+
+def _chk_comp(f):
+    return lambda: compare(lambda c: 0, f, detail="lhs - rhs at Kane's accelerations (exactly zero if correct)")
+
+
+def _den(c):
+    mR2 = c.m * c.R**2
+    return c.I1 * c.I3 + mR2 * c.I1 * c.s**2 + mR2 * c.I3 * (c.alpha - c.c) ** 2
+
+
+def _thdd_paper(c):
+    s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
+    return s / (c.I1 + mR2 * (A**2 + s**2)) * (
+        c.phd**2 * (-mR2 * A * (1 - c.alpha * cc) + c.I1 * cc)
+        + c.w3 * c.phd * (mR2 * (c.alpha * cc - 1) - c.I3) - mR2 * c.thd**2 * c.alpha - c.m * c.R * c.alpha * c.g)
+
+
+def _phdd_paper(c):
+    mR2 = c.m * c.R**2
+    return (c.w3 * c.thd / c.s * (c.I3**2 + mR2 * c.I3 * (1 - c.alpha * c.c)) / _den(c)
+            - 2 * c.phd * c.thd * c.c / c.s)
+
+
+def _w3d_paper(c):
+    mR2 = c.m * c.R**2
+    return -c.w3 * c.thd * c.s * (mR2 * c.I3 * (c.alpha - c.c) + mR2 * c.I1 * c.c) / _den(c)
+
+
+def _chk_acc(f, name):
+    return lambda: compare(lambda c: getattr(c, name), f, detail=f"against Kane's {name}")
+
+
+def _d_dot(c):
+    """d/dt d(cos theta) = d'(z) dz/dt, z = cos theta."""
+    dprime = -2 * c.beta * (c.alpha - c.z) - 2 * c.beta * c.gamma * c.z
+    return dprime * (-c.s * c.thd)
+
+
+def _chk_routh():
+    # D = I3 w3 sqrt(d): dD/dt * 2 sqrt(d) / I3 = 2 dw3/dt d + w3 dd/dt (rational)
+    return compare(lambda c: 0, lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c),
+                   detail="d/dt of I3 omega3 sqrt(d) along Kane's motions, times 2 sqrt(d)/I3")
+
+
+def _chk_jellett():
+    def dlam(c):
+        return (c.I1 * (c.phdd * c.s**2 + 2 * c.phd * c.s * c.c * c.thd)
+                - c.s * c.thd * c.I3 * c.w3 - (c.alpha - c.c) * c.I3 * c.w3d)
+    return compare(lambda c: 0, dlam, detail="d/dt of I1 phi_dot sin^2 - (alpha - cos) I3 omega3 along Kane's motions")
+
+
+def _E_paper(c, phd=None, w3=None, thd=None):
+    phd = c.phd if phd is None else phd
+    w3 = c.w3 if w3 is None else w3
+    thd = c.thd if thd is None else thd
+    s, A = c.s, c.alpha - c.c
+    return (sp.Rational(1, 2) * c.m * c.R**2 * (thd**2 * A**2 + s**2 * phd**2 * A**2 + 2 * s**2 * phd * w3 * A
+                                                 + s**2 * w3**2 + thd**2 * s**2)
+            + sp.Rational(1, 2) * (c.I1 * phd**2 * s**2 + c.I1 * thd**2 + c.I3 * w3**2)
+            + c.m * c.g * c.R * (1 - c.alpha * c.c))
+
+
+def _chk_energy():
+    return compare(lambda c: c.E, _E_paper, detail="against Kane's T + m g z_C (RigidBody.kinetic_energy)")
+
+
+def _D2_bracket(c, cz):
+    mR2 = c.m * c.R**2
+    return c.I1 * c.I3 + mR2 * c.I3 * (c.alpha - cz) ** 2 + mR2 * c.I1 * (1 - cz**2)
+
+
+def _chk_prop2_D():
+    return compare(lambda c: ((c.I3 * c.w3) ** 2 * c.d,) * 2,
+                   lambda c: (dot(c.omega, c.e3) ** 2 * _D2_bracket(c, dot(c.zhat, c.e3)),
+                              c.w3**2 * (c.I1 * c.I3 + c.m * c.R**2 * c.I3 * (c.alpha - c.c) ** 2
+                                         + c.m * c.R**2 * c.I1 * c.s**2)),
+                   detail="squares of both forms against (I3 omega3)^2 d, the conserved Routh integral")
+
+
+def _chk_prop2_E():
+    return compare(lambda c: (c.E, c.E),
+                   lambda c: (c.m * dot(c.vC, c.vC) / 2 + dot(c.omega, c.L) / 2 + c.m * c.g * c.s_z[0],
+                              _E_paper(c)),
+                   detail="vector and coordinate forms against Kane's energy (s.zhat = height of CM)")
+
+
+def _chk_proof_adot():
+    return compare(lambda c: c.a_dot, lambda c: c.alpha * c.e3_dot - c.R * sp.zeros(3, 1),
+                   lambda c: c.R * (c.alpha * c.e3_dot - sp.zeros(3, 1)),
+                   detail="da/dt against alpha d(e3)/dt - R d(zhat)/dt and R(alpha d(e3)/dt - d(zhat)/dt)")
+
+
+def _chk_proof_omega_inverse():
+    return compare(lambda c: c.omega,
+                   lambda c: (sp.eye(3) + (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
+                   lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
+                   detail="I^{-1} L with '+' (printed) and '-' against Kane's omega")
+
+
+def _chk_omega_dot_L():
+    return compare(lambda c: dot(c.omega, c.L_dot), lambda c: dot(c.omega_dot, c.L),
+                   detail="both sides along Kane's motions")
+
+
+def _chk_proof_energy_rate():
+    def chain(sign):
+        def f(s):
+            c, F, vA, vCM = s["c"], s["F"], s["vA"], s["vCM"]
+            oxa = cross(c.omega, c.a)
+            return (dot(F, vA) - dot(oxa, F) + sign * dot(F, oxa)
+                    + c.m * c.g * dot(vCM + oxa, c.zhat) - c.m * c.g * dot(vA, c.zhat))
+        return f
+    return _compare_sliding(chain(-1), chain(+1),
+                            detail="the middle member with -F.(omega x a) (printed) and +F.(omega x a) against "
+                                   "m v.dv/dt + omega.dL/dt + m g ds/dt.zhat; the end member F.v_A agrees")
+
+
+def _chk_routh_Ddot():
+    def printed(c):
+        z = dot(c.zhat, c.e3)
+        dprime = -2 * c.beta * (c.alpha - z) - 2 * c.beta * c.gamma * z
+        return 2 * dot(c.omega_dot, c.e3) * _dfun(c, z) + dot(c.omega, c.e3) * dprime
+
+    def corrected(c):
+        z = dot(c.zhat, c.e3)
+        dprime = -2 * c.beta * (c.alpha - z) - 2 * c.beta * c.gamma * z
+        return (2 * dot(c.omega_dot, c.e3) * _dfun(c, z)
+                + dot(c.omega, c.e3) * dprime * dot(cross(c.e3, c.zhat), c.omega))
+    return compare(lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c), printed, corrected,
+                   detail="numerators (times 2 sqrt(d)/I3) against d/dt(omega3 d^{1/2}) 2 d^{1/2} along Kane's "
+                          "motions (which is 0); d' = dd/dz")
+
+
+def _chk_deriverouth():
+    def printed(c):
+        z = dot(c.zhat, c.e3)
+        w3d = dot(c.omega_dot, c.e3)
+        return (dot(c.e3, c.L_dot) / c.I3,
+                c.beta * (w3d * (z * c.alpha - 1) - dot(c.omega_dot, c.zhat) * (c.alpha - z)
+                          + c.alpha * dot(c.omega, c.e3) * dot(cross(c.e3, c.zhat), c.omega)))
+    return compare(lambda c: (dot(c.omega_dot, c.e3),) * 2, printed,
+                   detail="both members against omega_dot.e3 of Kane's motions")
+
+
+def _chk_e1():
+    return compare(lambda c: c.e1, lambda c: (c.e3 * dot(c.zhat, c.e3) - c.zhat) / sp.sqrt(1 - dot(c.zhat, c.e3) ** 2),
+                   detail="against the frame vector e1")
+
+
+# --- section 4 ----------------------------------------------------------------------------
+
+def _chk_phidot():
+    return compare(lambda c: c.phd, lambda c: (_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
+                   detail="phi_dot from Jellett's integral against the state's phi_dot")
+
+
+def _chk_separation():
+    return compare(lambda c: c.E, lambda c: _g_sepeq(c, c.z) * c.thd**2 + _V_sepeq(c, c.z, _D(c), _lam(c)),
+                   detail="g theta_dot^2 + V(z, D, lambda) (printed g, V) against Kane's energy")
+
+
+def _chk_sepeq_g():
+    return compare(_g_ref, lambda c: _g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
+
+
+def _chk_sepeq_V():
+    return compare(_V_ref, lambda c: _V_sepeq(c, c.z, _D(c), _lam(c)),
+                   detail="against Kane's energy at theta_dot = 0, with D and lambda of the state")
+
+
+def _chk_d_g_positive():
+    rng = random.Random(7)
+    zz = sp.Symbol("z")
+    worst = []
+    n = 40
+    for _ in range(n):
+        al = sp.Rational(rng.randint(1, 999), 1000)
+        be = sp.Rational(rng.randint(1, 5000), 1000)
+        ga = sp.Rational(rng.randint(1, 5000), 1000)
+        d = ga + be * (al - zz) ** 2 + be * ga * (1 - zz**2)
+        gz = be * ((al - zz) ** 2 + 1 - zz**2) + ga          # 2 g / I3
+        cands = [sp.S(-1), sp.S(1)] + [r for r in sp.solve(sp.diff(d, zz), zz) if -1 < r < 1]
+        worst.append(min(min(d.subs(zz, r) for r in cands), min(gz.subs(zz, r) for r in (-1, 1))))
+    return claim(all(w > 0 for w in worst), None, n,
+                 "exact minima of d(z) (endpoints and stationary point) and of the linear 2g/I3 over [-1, 1] "
+                 f"at {n} random (alpha, beta, gamma): all positive")
+
+
+def _kpm(c, sgn):
+    """(gamma + beta (1 ± alpha)^2)^(1/2)."""
+    return sp.sqrt(c.gamma + c.beta * (1 + sgn * c.alpha) ** 2)
+
+
+def _chk_pole_ratio():
+    ok, n = True, 0
+    for c in contexts():
+        lam = sp.Rational(3, 7)
+        for sgn, z in ((+1, -1), (-1, 1)):
+            D = -lam / (c.alpha + sgn) * _kpm(c, sgn)
+            M = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D
+            M2 = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D * sp.Rational(11, 10)
+            ok &= sp.simplify(M) == 0 and sp.simplify(M2) != 0
+            n += 1
+    return claim(ok, None, n, "the numerator lambda sqrt(d) + (alpha - z) D of the only singular term vanishes at "
+                              "z = -/+1 exactly on the printed ratios (alpha ± 1) and not 10% off them")
+
+
+def _V_line_printed(c, sgn, z, lam):
+    d = _dfun(c, z)
+    kg = sp.sqrt(c.gamma + c.beta * (c.gamma + sgn) ** 2)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        kg**2 * (c.beta * (1 - z**2) + 1)
+        + (sp.sqrt(d) - (c.alpha - z) * kg) ** 2 / (c.gamma**2 * (1 - z**2))
+        - (sp.sqrt(d) * ap - (c.alpha - z) * k) / c.gamma * 2 * c.beta * (c.alpha - z) * k)
+
+
+def _V_line_corrected(c, sgn, z, lam):
+    d = _dfun(c, z)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    N = sp.sqrt(d) * ap - (c.alpha - z) * k
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        k**2 * (c.beta * (1 - z**2) + 1)
+        + N**2 * (c.beta * (c.alpha - z) ** 2 + c.gamma) / (c.gamma**2 * (1 - z**2))
+        - 2 * c.beta * k * (c.alpha - z) * N / c.gamma)
+
+
+def _V_line_gamma_only(c, sgn, z, lam):
+    """Printed form with only (gamma ± 1) -> (alpha ± 1): still wrong."""
+    d = _dfun(c, z)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        k**2 * (c.beta * (1 - z**2) + 1)
+        + (sp.sqrt(d) - (c.alpha - z) * k) ** 2 / (c.gamma**2 * (1 - z**2))
+        - (sp.sqrt(d) * ap - (c.alpha - z) * k) / c.gamma * 2 * c.beta * (c.alpha - z) * k)
+
+
+def _line_cases():
+    out = []
+    for i, c in enumerate(contexts()):
+        lam = sp.Rational(c.I3 * 100) * (1 if i % 2 else -1) * sp.Rational(7, 5)
+        for sgn in (+1, -1):
+            D = -lam / (c.alpha + sgn) * _kpm(c, sgn)
+            w3 = D / (c.I3 * sp.sqrt(c.d))
+            phd = (lam + (c.alpha - c.z) * c.I3 * w3) / (c.I1 * c.s**2)
+            ref = energy_at(c.params, c.theta, 0, phd, w3)
+            out.append((c, sgn, lam, ref))
+    return out
+
+
+def _chk_V_lines():
+    cases = _line_cases()
+
+    def worst(f):
+        return max(X.residual(f(c, sgn, c.z, lam), ref) for c, sgn, lam, ref in cases)
+    rp, rc, rg = worst(_V_line_printed), worst(_V_line_corrected), worst(_V_line_gamma_only)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases),
+                    "against Kane's energy at theta_dot = 0 on both lines (50 digits); replacing only "
+                    f"(gamma ± 1) by (alpha ± 1) still leaves a residual {rg:.3g}")
+
+
+# --- Lagrange top -----------------------------------------------------------------------
+
+def _chk_lt_integrals():
+    def printed(S):
+        th, thd, phd, psd, I1, I3, mgl = (S[k] for k in ("th", "thd", "phd", "psd", "I1", "I3", "mgl"))
+        w3 = psd + phd * sp.cos(th)
+        return (I3 * w3, I1 * phd * sp.sin(th) ** 2 + I3 * sp.cos(th) * w3,
+                I1 * phd * sp.sin(th) ** 2 + I3 * w3 * sp.cos(th),
+                sp.Rational(1, 2) * I1 * (thd**2 + phd**2 * sp.sin(th) ** 2) + sp.Rational(1, 2) * I3 * w3**2
+                + mgl * sp.cos(th))
+
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (L3, Lz, Lz, E)
+    return _lt_compare(ref, printed, detail="L3 = dL/dpsi_dot, Lz = dL/dphi_dot (cyclic angles), "
+                                            "E = sum qdot dL/dqdot - L")
+
+
+def _chk_lt_VLT():
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (2 / S["I1"] * (E - L3**2 / (2 * S["I3"])) - S["thd"] ** 2,)
+
+    def printed(S):
+        L3, Lz, _ = _lt_integrals(S)
+        th = S["th"]
+        return ((Lz - L3 * sp.cos(th)) ** 2 / (S["I1"] ** 2 * sp.sin(th) ** 2) + 2 * S["mgl"] / S["I1"] * sp.cos(th),)
+    return _lt_compare(ref, printed, detail="V_LT against (2/I1)(E - L3^2/(2 I3)) - theta_dot^2, "
+                                            "i.e. theta_dot^2 + V_LT is constant")
+
+
+def _chk_lt_a():
+    def ref(S):
+        L3, Lz, _ = _lt_integrals(S)
+        return (Lz, Lz)
+
+    def pm(S):
+        return sp.cos(S["th"])        # +1 at theta = 0, -1 at theta = pi
+
+    def printed(S):
+        L3, _, _ = _lt_integrals(S)
+        return (pm(S) * L3, S["I3"] * (S["psd"] + pm(S) * S["phd"]))
+
+    def corrected(S):
+        L3, _, _ = _lt_integrals(S)
+        return (pm(S) * L3, pm(S) * S["I3"] * (S["psd"] + pm(S) * S["phd"]))
+    return _lt_compare(ref, printed, corrected, poles=True,
+                       detail="Lz at theta = 0 (upper sign) and theta = pi (lower sign) against ±L3 and "
+                              "I3(psi_dot ± phi_dot)")
+
+
+def _chk_lt_b():
+    def ref(S):
+        return (0,)
+
+    def printed(S):
+        th = S["th"]
+        L3, Lz = 0, 0
+        return ((Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2),)
+    ev = _lt_compare(ref, printed, detail="phi_dot = (Lz - L3 cos theta)/(I1 sin^2 theta) = 0 when L3 = Lz = 0, "
+                                          "so the axis moves in a fixed vertical plane")
+    return ev
+
+
+def _chk_lt_c():
+    def ref(S):
+        _, Lz, E = _lt_integrals(S)
+        return (E.subs({S["thd"]: 0, S["psd"]: -S["phd"] * sp.cos(S["th"])}),)
+
+    def printed(S):
+        Lz = S["I1"] * S["phd"] * sp.sin(S["th"]) ** 2
+        return (Lz**2 / (2 * S["I1"] * sp.sin(S["th"]) ** 2) + S["mgl"] * sp.cos(S["th"]),)
+    return _lt_compare(ref, printed, detail="E at a turning point (theta_dot = 0) with omega3 = 0")
+
+
+def _chk_lt_e():
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (E.subs(S["thd"], 0), S["phd"])
+
+    def printed(S):
+        L3, Lz, _ = _lt_integrals(S)
+        th = S["th"]
+        return ((Lz - L3 * sp.cos(th)) ** 2 / (2 * S["I1"] * sp.sin(th) ** 2) + L3**2 / (2 * S["I3"])
+                + S["mgl"] * sp.cos(th), (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2))
+    return _lt_compare(ref, printed, detail="E at theta_dot = 0 and phi_dot against the integrals")
+
+
+def _chk_lt_kinds():
+    S = _lt_symbols()
+    L3, Lz, _ = _lt_integrals(S)
+    th = S["th"]
+    phidot = (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2)
+    ident = sp.simplify(phidot * S["I1"] * sp.sin(th) ** 2 / L3 - (Lz / L3 - sp.cos(th))) == 0
+    return claim(ident, None, 1, "phi_dot = L3 (Lz/L3 - cos theta)/(I1 sin^2 theta): it vanishes exactly where "
+                                 "cos theta = Lz/L3, so the sign pattern at theta_1, theta_2 is that of (i)-(iii)")
+
+
+# --- special motions of the rolling top ----------------------------------------------------
+
+def _pole_contexts(theta):
+    out = []
+    for c in contexts():
+        new = object.__new__(Ctx)
+        new.__dict__.update(c.__dict__)
+        new.c, new.s, new.z = sp.cos(theta), sp.sin(theta), sp.cos(theta)
+        new.d = _dfun(c, new.z)
+        out.append(new)
+    return tuple(out)
+
+
+def _chk_list_a():
+    res = []
+    for th, sgn in ((sp.S.Zero, -1), (sp.pi, +1)):
+        states = _pole_contexts(th)
+        res.append(compare(lambda c: _D(c) / _lam(c),
+                           lambda c, sgn=sgn: -1 / (c.alpha + sgn) * _kpm(c, sgn), states=states))
+    rp = max(e.printed_residual for e in res)
+    return Evidence(rp <= X.TOL, None, rp, None, sum(e.n for e in res),
+                    "D/lambda = I3 omega3 sqrt(d(±1)) / (-(alpha ∓ 1) I3 omega3) at theta = 0 (upper sign) "
+                    "and theta = pi (lower sign)")
+
+
+def _chk_list_b_g():
+    return compare(_g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
+                   lambda c: (c.I1 + c.m * c.R**2 * ((c.alpha - c.c) ** 2 + 1 - c.c**2)) / 2,
+                   states=_states_both0(), detail="against the theta_dot^2 coefficient of Kane's energy")
+
+
+def _chk_list_b_V():
+    return compare(_V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=_states_both0(),
+                   detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
+
+
+def _V_c(c, z, D, power):
+    d = _dfun(c, z)
+    return D**2 / (2 * c.I3 * d) * (
+        c.beta * (1 - z**2) + 1
+        + (c.alpha - z) ** 2 / (c.gamma**2 * (1 - z**2) ** power) * (c.beta * (c.alpha - z) ** 2 + c.gamma)
+        + 2 * c.beta * (c.alpha - z) ** 2 / c.gamma) + c.m * c.g * c.R * (1 - c.alpha * z)
+
+
+def _chk_list_c_V():
+    return compare(_V_ref, lambda c: _V_c(c, c.z, _D(c), 2), lambda c: _V_c(c, c.z, _D(c), 1),
+                   states=_states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
+
+
+def _chk_list_c_pole():
+    zz = sp.Symbol("z")
+    ok, n = True, 0
+    for c in contexts():
+        D = sp.Rational(1, 3)
+        for z0 in (1, -1):
+            lim = sp.limit(sp.factor((1 - zz**2) * _V_c(c, zz, D, 1)), zz, z0)
+            ok &= bool(lim > 0)
+            n += 1
+    return claim(ok, None, n, "(1 - z^2) V(z, D, 0) tends to a positive limit at z = ±1 (D != 0), so V -> +infinity")
+
+
+_z = sp.Symbol("z")
+_Dsym, _lsym = sp.symbols("D lambda")
+
+
+def _p(al, z=_z):
+    return z**3 - sp.Rational(3, 2) * (1 + al**2) / al * z**2 + 3 * z - (1 + al**2) / (2 * al)
+
+
+def _q(al, r, z=_z):
+    """q(z) with r = gamma/beta."""
+    return z**3 - 3 * (1 + al**2 + r) / (2 * al) * z**2 + 3 * z - (1 + al**2 + r) / (2 * al)
+
+
+def _zs():
+    return [sp.Rational(k, 7) for k in range(-6, 7)]
+
+
+def _chk_list_c_d2V():
+    states = contexts()
+    cases = []
+    for c in states:
+        d2 = sp.diff(_V_c(c, _z, _Dsym, 1), _z, 2)
+        for z0 in _zs()[::3]:
+            cases.append((c, z0, d2.subs(_z, z0)))
+
+    def pr(power):
+        return max(X.residual((-2 * _Dsym**2 * c.alpha / (c.I3 * c.gamma**2 * (1 - z0**2) ** power)
+                               * _p(c.alpha, z0)).subs(_Dsym, 1), ref.subs(_Dsym, 1))
+                   for c, z0, ref in cases)
+    rp, rc = pr(1), pr(3)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases),
+                    "against d^2/dz^2 of the (checked) V(z, D, 0), exact at rational z")
+
+
+def _chk_list_c_p_alpha():
+    rng = random.Random(3)
+    als = [sp.Rational(rng.randint(1, 999), 1000) for _ in range(20)]
+    rp = max(X.residual(-(a**2 - 1) / (2 * a), _p(a, a)) for a in als)
+    rc = max(X.residual(-(a**2 - 1) ** 2 / (2 * a), _p(a, a)) for a in als)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(als),
+                    "p(alpha) evaluated exactly; note -(alpha^2-1)/(2 alpha) > 0 for 0 < alpha < 1, "
+                    "contradicting the printed '< 0'")
+
+
+def _chk_list_c_p_claims():
+    rng = random.Random(5)
+    al = sp.Symbol("alpha", positive=True)
+    ok = sp.simplify(sp.diff(_p(al), _z) - 3 * (_z**2 - (1 + al**2) / al * _z + 1)) == 0
+    ok &= set(sp.solve(sp.diff(_p(al), _z), _z)) == {al, 1 / al}
+    n = 0
+    for _ in range(20):
+        a = sp.Rational(rng.randint(1, 999), 1000)
+        P = sp.Poly(_p(a), _z)
+        ok &= P.eval(0) < 0
+        ok &= P.count_roots(-1, 1) == 0 and sp.diff(_p(a), _z, 2).subs(_z, a) < 0
+        n += 1
+    # convexity: the (corrected) second derivative is positive on (-1, 1)
+    for c in contexts():
+        d2 = sp.diff(_V_c(c, _z, 1, 1), _z, 2)
+        ok &= all(d2.subs(_z, z0) > 0 for z0 in _zs())
+    return claim(ok, None, n + len(contexts()),
+                 "p'(z) identity, zeros alpha and 1/alpha, p(0) < 0, p''(alpha) < 0 (local maximum), no root of p "
+                 "in [-1, 1] (Sturm count), and d^2V/dz^2 > 0 at 13 points in (-1, 1)")
+
+
+def _chk_list_d_D():
+    return compare(lambda c: _D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
+                   detail="squares against Routh's D = I3 omega3 sqrt(d) (harmless: both vanish iff omega3 = 0)")
+
+
+def _V_d(c, z, lam, printed):
+    den = 2 * c.I1 * (1 - z**2) * sp.acos(z) if printed else 2 * c.I1**2 * (1 - z**2)
+    return lam**2 / den * (c.m * c.R**2 * (c.alpha - z) ** 2 + c.I1) + c.m * c.g * c.R * (1 - c.alpha * z)
+
+
+def _chk_list_d_V():
+    return compare(_V_ref, lambda c: _V_d(c, c.z, _lam(c), True), lambda c: _V_d(c, c.z, _lam(c), False),
+                   states=_states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
+                                               "(50 digits: the printed form contains theta = arccos z)")
+
+
+def _chk_list_d_d2V():
+    cases = []
+    for c in contexts():
+        d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
+        for z0 in _zs()[::3]:
+            cases.append((c, z0, d2.subs(_z, z0)))
+    rp = max(X.residual(-2 * c.m * c.R**2 * c.alpha / (c.I1**2 * (1 - z0**2) ** 3)
+                        * _q(c.alpha, c.gamma / c.beta, z0), ref) for c, z0, ref in cases)
+    return Evidence(rp <= X.TOL, None, rp, None, len(cases),
+                    "against d^2/dz^2 of the (corrected, checked) V(z, 0, lambda) with lambda = 1, exact")
+
+
+def _chk_list_d_q_claims():
+    rng = random.Random(11)
+    ok, n = True, 0
+    for _ in range(25):
+        a = sp.Rational(rng.randint(1, 999), 1000)
+        r = sp.Rational(rng.randint(1, 20000), 1000)
+        P = sp.Poly(_q(a, r), _z)
+        roots = sp.real_roots(P)
+        ok &= len(roots) == 1 and roots[0] > 1 and P.count_roots(-1, 1) == 0 and P.eval(0) < 0
+        n += 1
+    for c in contexts():
+        d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
+        ok &= all(d2.subs(_z, z0) > 0 for z0 in _zs())
+    return claim(ok, None, n + len(contexts()),
+                 "q has exactly one real root and it exceeds 1 (exact real-root isolation) at 25 random "
+                 "(alpha, gamma/beta); d^2V/dz^2 > 0 at 13 points of (-1, 1)")
+
+
+def _chk_list_f_phidot():
+    return compare(lambda c: c.phd,
+                   lambda c: _D(c) / (c.I1 * c.s**2) * (_lam(c) / _D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
+                   detail="against the state's phi_dot, with D and lambda of the state")
+
+
+def _h_cases():
+    out = []
+    for c in contexts():
+        h = (c.alpha - _z) / sp.sqrt(_dfun(c, _z))
+        dh = sp.diff(h, _z)
+        for z0 in _zs()[::2]:
+            out.append((c, z0, dh.subs(_z, z0)))
+    return out
+
+
+def _chk_list_f_hprime():
+    cases = _h_cases()
+
+    def f(sign):
+        return max(X.residual(sign * c.gamma * (1 + c.beta - c.beta * c.alpha * z0) / _dfun(c, z0) ** sp.Rational(3, 2),
+                              ref) for c, z0, ref in cases)
+    rp, rc = f(1), f(-1)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases), "against sympy's derivative of (alpha - z)/sqrt(d(z))")
+
+
+def _chk_list_f_hzero():
+    ok = True
+    for c in contexts():
+        root = sp.solve(1 + c.beta - c.beta * c.alpha * _z, _z)[0]
+        ok &= root == 1 / c.alpha + 1 / (c.alpha * c.beta) and root > 1
+    return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1")
+
+
+def _chk_list_f_iii():
+    ok_sym = True
+    for c in contexts():
+        D, lam = _D(c), _lam(c)
+        ok_sym &= X.residual(_V_sepeq(c, c.z, -D, -lam), _V_sepeq(c, c.z, D, lam)) <= X.TOL
+    # corrected claim: h decreasing on (-1, 1), so lambda/D + h(cos theta) increases with theta
+    ok_mono = all(ref < 0 for _, _, ref in _h_cases())
+    return claim(False if ok_sym else True, ok_mono and ok_sym, len(contexts()),
+                 "V(z, -D, -lambda) = V(z, D, lambda) exactly while phi_dot changes sign: (D, lambda) and "
+                 "(-D, -lambda) have the same theta_1, theta_2 and opposite phi_dot, so the printed sign pattern "
+                 "holds for one sign of D only; h' < 0 on (-1, 1) gives the corrected statement")
+
+
+# =========================================================================== the list
+S1 = "1 Introduction"
+S2 = "2 Vector equations of the rolling and sliding TT"
+S3 = "3 Coordinate form of the rolling TT equations. Integrals of motion"
+S4 = "4 Separation equations for rTT"
+
+ERRATA: tuple[Erratum, ...] = (
+    Erratum("intro-jellett", S1, "inline", "paragraph 5", "Jellett's integral in vector form",
+            r"\lambda = -\boldsymbol L\cdot\boldsymbol a",
+            r"\lambda = -\boldsymbol L\cdot\boldsymbol a/R",
+            "wrong", EXACT, _chk_intro_jellett,
+            note="The coordinate form the paper uses everywhere else is -L.a/R (a carries the factor R)."),
+    Erratum("intro-energy-rate", S1, "inline", "paragraph 5", "energy decay of the sliding top",
+            r"\dot E = \boldsymbol v_A\cdot\boldsymbol F_f(\boldsymbol v_A) < 0",
+            None, "correct", SLIDE, _chk_intro_energy_rate,
+            note="With a vertical reaction F_R = g_n zhat; with F_f = -mu g_n v_A it is -mu g_n |v_A|^2 <= 0."),
+    Erratum("sec2-omega-ref", S2, "display", "angular velocity of the moving frame", "frame angular velocity",
+            r"\boldsymbol\omega_{\rm ref} = -\dot\varphi\sin\theta\,\hat 1 + \dot\theta\,\hat 2 + \dot\varphi\cos\theta\,\hat 3",
+            None, "correct", EXACT, _chk_omega_ref),
+    Erratum("sec2-omega", S2, "display", "angular velocity of the top", "angular velocity of the body",
+            r"\boldsymbol\omega = \boldsymbol\omega_{\rm ref} + \dot\psi\hat 3 = -\dot\varphi\sin\theta\,\hat 1 + \dot\theta\,\hat 2 + (\dot\psi + \dot\varphi\cos\theta)\hat 3",
+            None, "correct", EXACT, _chk_omega),
+    Erratum("sec2-frame-derivatives", S2, "display", "kinematic equations of the frame", "derivatives of the frame vectors",
+            r"\dot{\hat 1} = \dot\varphi\cos\theta\,\hat 2 - \dot\theta\,\hat 3,\ \dot{\hat 2} = -\dot\varphi\cos\theta\,\hat 1 - \dot\varphi\sin\theta\,\hat 3,\ \dot{\hat 3} = \boldsymbol\omega\times\hat 3 = \dot\theta\,\hat 1 + \dot\varphi\sin\theta\,\hat 2",
+            None, "correct", EXACT, _chk_frame_derivatives),
+    Erratum("sec2-inertia-inverse", S2, "inline", "paragraph 1", "inverse inertia tensor",
+            r"\hat{\mathbb I}^{-1} = \frac{1}{I_1}\Big\{\mathbb 1 - \frac{I_3 - I_1}{I_3}|\hat 3\rangle\langle\hat 3|\Big\}",
+            None, "correct", EXACT, _chk_inertia_inverse),
+    Erratum("eq-ttnewton-ttdynamic", S2, "(TTnewton), (TTdynamic)", "Newton and Euler equations",
+            "motion of CM and rotation about CM under the contact force",
+            r"m\dot{\boldsymbol v}_{\rm CM} = \boldsymbol F_R + \boldsymbol F_f - mg\hat z,\quad \dot{\boldsymbol L} = \boldsymbol a\times[\boldsymbol F_R + \boldsymbol F_f]",
+            None, "correct", EXACT, _chk_newton_euler,
+            tex_labels=("eq:TTnewtondyn", "eq:TTnewton", "eq:TTdynamic")),
+    Erratum("eq-ttnewtondyn-axis", S2, "(TTnewtondyn) third line", "axis equation and its derivation",
+            "the axis moves with the body",
+            r"\dot{\hat 3} = \boldsymbol\omega\times\hat 3 = \hat{\mathbb I}^{-1}\boldsymbol L\times\hat 3 = \frac{1}{I_1}\Big\{\boldsymbol L - \frac{I_3-I_1}{I_3}(\boldsymbol L\hat 3)\hat 3\Big\}\times\hat 3 = \frac{1}{I_1}\boldsymbol L\times\hat 3",
+            None, "correct", EXACT, _chk_axis_equation, tex_labels=("eq:TTnewtondyn",)),
+    Erratum("sec2-vertical-constraint", S2, "display", "second derivative of the contact condition",
+            "the sphere stays on the plane",
+            r"0 = \hat z[\ddot{\boldsymbol s} + \tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)] = \hat z[\boldsymbol F_R + \boldsymbol F_f - mg\hat z + m\tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)] = \hat z[\boldsymbol F_R - mg\hat z + m\tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)]",
+            None, "correct", EXACT, _chk_vertical_constraint,
+            note="The second member is m times the first (a factor m is missing); both vanish, so the chain holds."),
+    Erratum("sec2-normal-force", S2, "inline", "after the contact condition", "vertical reaction",
+            r"\hat z\boldsymbol F_R = mg - m\hat z(\boldsymbol\omega\times\boldsymbol a)\dot{}",
+            None, "correct", EXACT, _chk_normal_force),
+    Erratum("eq-submanifold", S2, "(submanifold1)-(submanifold3)", "equations for v_A, 3, L",
+            "the equations rewritten for the contact velocity",
+            r"m[\dot{\boldsymbol v}_A - (\boldsymbol\omega\times\boldsymbol a)\dot{}] = \boldsymbol F_R + \boldsymbol F_f - mg\hat z,\ \dot{\boldsymbol L} = \boldsymbol a\times[mg\hat z + m\dot{\boldsymbol v}_A - m(\boldsymbol\omega\times\boldsymbol a)\dot{}],\ \dot{\hat 3} = \boldsymbol\omega_{\rm ref}\times\hat 3 = \boldsymbol\omega\times\hat 3 = \tfrac{1}{I_1}\boldsymbol L\times\hat 3",
+            None, "correct", EXACT, _chk_submanifold,
+            tex_labels=("submanifold", "eq:submanifold1", "eq:submanifold2", "eq:submanifold3"),
+            note="Checked on rolling motions (v_A = 0); the rewriting itself is algebra."),
+    Erratum("eq-proprtt", S2, "Proposition 1, (eq2prop1), (eq3prop1)", "Proposition 1",
+            "the closed rolling system and its contact force",
+            r"(\hat{\mathbb I}\boldsymbol\omega)\dot{} = \boldsymbol a\times[mg\hat z - m(\boldsymbol\omega\times\boldsymbol a)\dot{}],\ \dot{\hat 3} = \boldsymbol\omega\times\hat 3,\ \boldsymbol F = -m(\boldsymbol\omega\times\boldsymbol a)\dot{} + mg\hat z",
+            None, "correct", EXACT, _chk_prop1, tex_labels=("eq:proprTT", "eq:eq2prop1", "eq:eq3prop1")),
+    Erratum("sec3-frame-components", S3, "inline", "first paragraph", "zhat, a and omega in the moving frame",
+            r"\hat z = -\sin\theta\hat 1 + \cos\theta\hat 3,\ \boldsymbol a = R(\sin\theta\hat 1 + (\alpha-\cos\theta)\hat 3),\ \boldsymbol\omega = -\dot\varphi\sin\theta\hat 1 + \dot\theta\hat 2 + \omega_3\hat 3",
+            None, "correct", EXACT, _chk_frame_components),
+    Erratum("eq-firstcomp", S3, "(firstcomp)", "1-component of (eq2prop1)", "first component equation",
+            r"I_3\omega_3\dot\theta - 2I_1\dot\varphi\dot\theta\cos\theta - I_1\ddot\varphi\sin\theta + mR^2(\alpha-\cos\theta)(\dots) = 0",
+            None, "correct", EXACT, _chk_comp(_comp1), tex_labels=("eq:firstcomp",)),
+    Erratum("eq-secondcomp", S3, "(secondcomp)", "2-component of (eq2prop1)", "second component equation",
+            r"I_1\ddot\theta - I_1\dot\varphi^2\sin\theta\cos\theta + I_3\omega_3\dot\varphi\sin\theta + \dots = -\alpha mgR\sin\theta",
+            None, "correct", EXACT, _chk_comp(_comp2), tex_labels=("eq:secondcomp",)),
+    Erratum("eq-thirdcomp", S3, "(thirdcomp)", "3-component of (eq2prop1)", "third component equation",
+            r"I_3\dot\omega_3 + mR^2\sin\theta(2\dot\varphi\dot\theta\cos\theta(\alpha-\cos\theta) + \ddot\varphi\sin\theta(\alpha-\cos\theta) + \dot\omega_3\sin\theta + \omega_3\dot\theta\cos\theta) = 0",
+            None, "correct", EXACT, _chk_comp(_comp3), tex_labels=("eq:thirdcomp",)),
+    Erratum("eq-ttmacddtheta", S3, "(ttmacddtheta)", "(theequations), first line", "theta acceleration",
+            r"\ddot\theta = \frac{\sin\theta}{I_1 + mR^2((\alpha-\cos\theta)^2 + \sin^2\theta)}[\dots - mR\alpha g]",
+            None, "correct", EXACT, _chk_acc(_thdd_paper, "thdd"), tex_labels=("eq:theequations", "eq:ttmacddtheta"),
+            note="mR alpha g is mgR alpha."),
+    Erratum("eq-ttmacddphi", S3, "(ttmacddphi)", "(theequations), second line", "phi acceleration",
+            r"\ddot\varphi = \frac{\omega_3\dot\theta}{\sin\theta}\Big[\frac{I_3^2 + mR^2I_3(1-\alpha\cos\theta)}{I_1I_3 + mR^2I_1\sin^2\theta + mR^2I_3(\alpha-\cos\theta)^2}\Big] - \frac{2\dot\varphi\dot\theta\cos\theta}{\sin\theta}",
+            None, "correct", EXACT, _chk_acc(_phdd_paper, "phdd"), tex_labels=("eq:theequations", "eq:ttmacddphi")),
+    Erratum("eq-ttmacdomega", S3, "(ttmacdomega)", "(theequations), third line", "omega3 rate",
+            r"\dot\omega_3 = -\omega_3\dot\theta\sin\theta\Big[\frac{mR^2I_3(\alpha-\cos\theta) + mR^2I_1\cos\theta}{mR^2I_3(\alpha-\cos\theta)^2 + I_1I_3 + mR^2I_1\sin^2\theta}\Big]",
+            None, "correct", EXACT, _chk_acc(_w3d_paper, "w3d"), tex_labels=("eq:theequations", "eq:ttmacdomega")),
+    Erratum("sec3-routh", S3, "display", "Routh integral with beta, gamma, d", "Routh's integral is conserved",
+            r"D = I_3\omega_3[\gamma + \beta(\alpha-\cos\theta)^2 + \beta\gamma\sin^2\theta]^{1/2} = I_3\omega_3\sqrt{d(\theta)}",
+            None, "correct", EXACT, _chk_routh),
+    Erratum("sec3-jellett", S3, "display", "Jellett integral, coordinate form", "Jellett's integral is conserved",
+            r"\lambda = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
+            None, "correct", EXACT, _chk_jellett),
+    Erratum("sec3-energy", S3, "display", "energy integral, coordinate form", "the energy in Euler angles",
+            r"E = \tfrac12 mR^2[\dot\theta^2(\alpha-\cos\theta)^2 + \dots + \dot\theta^2\sin^2\theta] + \tfrac12[I_1\dot\varphi^2\sin^2\theta + I_1\dot\theta^2 + I_3\omega_3^2] + mgR(1-\alpha\cos\theta)",
+            None, "correct", EXACT, _chk_energy),
+    Erratum("prop2-d", S3, "Proposition 2, D", "vector and coordinate form", "Routh's integral in vector form",
+            r"D = (\boldsymbol\omega\hat 3)[I_1I_3 + mR^2I_3(\alpha - \hat z\hat 3)^2 + mR^2I_1(1 - (\hat z\hat 3)^2)]^{1/2} = \omega_3[\dots]^{1/2}",
+            None, "correct", EXACT, _chk_prop2_D),
+    Erratum("prop2-lambda", S3, "Proposition 2, lambda", "vector form", "Jellett's integral in vector form",
+            r"\lambda = -\boldsymbol L\boldsymbol a = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
+            r"\lambda = -\boldsymbol L\cdot\boldsymbol a/R = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
+            "wrong", EXACT, _chk_intro_jellett),
+    Erratum("prop2-e", S3, "Proposition 2, E", "vector and coordinate form", "the energy in vector form",
+            r"E = \tfrac12 m\boldsymbol v_{CM}^2 + \tfrac12\boldsymbol\omega\boldsymbol L + mg\boldsymbol s\hat z = \dots",
+            None, "correct", EXACT, _chk_prop2_E),
+    Erratum("proof-jellett", S3, "proof of Prop. 2", "derivative of L.a", "the contact vector's rate in Jellett's proof",
+            r"\dot{\boldsymbol a} = \alpha\dot{\hat 3} - R\dot{\hat z}",
+            r"\dot{\boldsymbol a} = R(\alpha\dot{\hat 3} - \dot{\hat z}) = R\alpha\dot{\hat 3}",
+            "wrong", EXACT, _chk_proof_adot,
+            note="The chain's last members then carry the factor R; the conclusion (L.a)' = 0 is unaffected."),
+    Erratum("proof-omega-inverse", S3, "proof of Prop. 2", "energy part", "omega from L",
+            r"\boldsymbol\omega = \hat{\mathbb I}^{-1}\boldsymbol L = \frac{1}{I_1}\Big\{\mathbb 1 + \frac{I_3-I_1}{I_3}|\hat 3\rangle\langle\hat 3|\Big\}\boldsymbol L",
+            r"\boldsymbol\omega = \hat{\mathbb I}^{-1}\boldsymbol L = \frac{1}{I_1}\Big\{\mathbb 1 - \frac{I_3-I_1}{I_3}|\hat 3\rangle\langle\hat 3|\Big\}\boldsymbol L",
+            "wrong", EXACT, _chk_proof_omega_inverse,
+            note="Section 2 prints the inverse correctly."),
+    Erratum("proof-omega-dot-l", S3, "proof of Prop. 2", "energy part", "the identity used for dE/dt",
+            r"\dot{\boldsymbol\omega}\boldsymbol L = \boldsymbol\omega\dot{\boldsymbol L}",
+            None, "correct", EXACT, _chk_omega_dot_L),
+    Erratum("proof-energy-rate", S3, "proof of Prop. 2", "energy part, display", "energy balance of the sliding top",
+            r"\dot E = \dots = \boldsymbol F\boldsymbol v_A - (\boldsymbol\omega\times\boldsymbol a)\boldsymbol F - \boldsymbol F(\boldsymbol\omega\times\boldsymbol a) + mg(\dot{\boldsymbol s} + \boldsymbol\omega\times\boldsymbol a)\hat z - mg\boldsymbol v_A\hat z = \boldsymbol F\boldsymbol v_A",
+            r"\dot E = \dots = \boldsymbol F\boldsymbol v_A - (\boldsymbol\omega\times\boldsymbol a)\boldsymbol F + \boldsymbol F(\boldsymbol\omega\times\boldsymbol a) + mg(\dot{\boldsymbol s} + \boldsymbol\omega\times\boldsymbol a)\hat z - mg\boldsymbol v_A\hat z = \boldsymbol F\boldsymbol v_A",
+            "wrong", SLIDE, _chk_proof_energy_rate,
+            note="omega.dL/dt = omega.(a x F) = +F.(omega x a); the result F.v_A is right."),
+    Erratum("proof-routh-ddot", S3, "proof of Prop. 2", "Routh part, display", "time derivative of D",
+            r"\dot D = I_3\Big[\frac{2(\dot{\boldsymbol\omega}\hat 3)d(\hat z\hat 3) + (\boldsymbol\omega\hat 3)d'(\hat z\hat 3)}{2\sqrt{d(\hat z\hat 3)}}\Big]",
+            r"\dot D = I_3\Big[\frac{2(\dot{\boldsymbol\omega}\hat 3)d(\hat z\hat 3) + (\boldsymbol\omega\hat 3)d'(\hat z\hat 3)\,((\hat 3\times\hat z)\boldsymbol\omega)}{2\sqrt{d(\hat z\hat 3)}}\Big]",
+            "wrong", EXACT, _chk_routh_Ddot,
+            note="d' is the derivative in its argument; the chain factor (zhat.3)' = (3 x zhat).omega is missing "
+                 "(it reappears in the paper's second line). The conclusion dD/dt = 0 holds (record sec3-routh)."),
+    Erratum("eq-deriverouth", S3, "(deriverouth)", "proof of Prop. 2", "the 3-component used for dD/dt",
+            r"(\dot{\boldsymbol\omega}\hat 3) = \tfrac{1}{I_3}(\hat 3\dot{\boldsymbol L}) = \beta[(\dot{\boldsymbol\omega}\hat 3)((\hat z\hat 3)\alpha - 1) - (\dot{\boldsymbol\omega}\hat z)(\alpha - \hat z\hat 3) + \alpha(\boldsymbol\omega\hat 3)((\hat 3\times\hat z)\boldsymbol\omega)]",
+            None, "correct", EXACT, _chk_deriverouth, tex_labels=("eq:deriverouth",)),
+    Erratum("proof-routh-e1", S3, "proof of Prop. 2", "Routh part", "1 in terms of 3 and zhat",
+            r"\hat 1 = \frac{\hat 3(\hat z\hat 3) - \hat z}{\sqrt{1 - (\hat z\hat 3)^2}}",
+            None, "correct", EXACT, _chk_e1),
+    Erratum("eq-routh", S4, "(routh)", "(constmotionrTT)", "Routh's integral",
+            r"D = \omega_3[I_1I_3 + mR^2I_3(\alpha-\cos\theta)^2 + mR^2I_1\sin^2\theta]^{1/2} = I_3\omega_3\sqrt{d(\theta)}",
+            None, "correct", EXACT, _chk_prop2_D,
+            tex_labels=("eq:constmotionrTT", "eq:routh")),
+    Erratum("eq-jellett", S4, "(jellett)", "(constmotionrTT)", "Jellett's integral",
+            r"\lambda = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
+            None, "correct", EXACT, _chk_jellett, tex_labels=("eq:constmotionrTT", "eq:jellett")),
+    Erratum("eq-energy", S4, "(energy)", "(constmotionrTT)", "energy integral",
+            r"E = \tfrac12 mR^2[\dots] + \tfrac12[I_1\dot\varphi^2\sin^2\theta + I_1\dot\theta^2 + I_3\omega_3^2] + mgR(1-\alpha\cos\theta)",
+            None, "correct", EXACT, _chk_energy, tex_labels=("eq:constmotionrTT", "eq:energy")),
+    Erratum("sec4-phidot", S4, "inline", "after (constmotionrTT)", "phi_dot from Jellett's integral",
+            r"\dot\varphi = \frac{\lambda + (\alpha-\cos\theta)I_3\omega_3}{I_1\sin^2\theta}",
+            None, "correct", EXACT, _chk_phidot),
+    Erratum("sec4-separation", S4, "display", "separated energy", "the energy separates",
+            r"E = g(\cos\theta)\dot\theta^2 + V(\cos\theta, D, \lambda)",
+            None, "correct", EXACT_SQRT, _chk_separation),
+    Erratum("eq-sepeq-g", S4, "(sepeq), g", "first line", "kinetic coefficient g",
+            r"g(\cos\theta) = \tfrac12 I_3(\beta((\alpha-\cos\theta)^2 + 1 - \cos^2\theta) + \gamma)",
+            None, "correct", EXACT, _chk_sepeq_g, tex_labels=("eq:sepeq",)),
+    Erratum("eq-sepeq-v", S4, "(sepeq), V", "second line", "effective potential V",
+            r"V = mgR(1-\alpha z) + \frac{1}{2I_3d}\Big[\frac{(\lambda\sqrt d + (\alpha-z)D)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)} + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)(\lambda\sqrt d + (\alpha-z)D)}{\gamma}\Big]",
+            None, "correct", EXACT_SQRT, _chk_sepeq_V, tex_labels=("eq:sepeq",)),
+    Erratum("sec4-positivity", S4, "claim", "after (sepeq)", "g > 0 and d > 0 on [-1, 1]",
+            r"g(z) > 0,\ d(z) > 0,\ z\in[-1,1]", None, "claim holds", POLY, _chk_d_g_positive),
+    Erratum("sec4-pole-ratio", S4, "claim", "after (sepeq)", "V is finite at a pole only on the vertical-rotation ratio",
+            r"V\to+\infty\ (\theta\to0,\pi)\ \text{if}\ \frac{D}{\lambda}\neq\frac{-1}{\alpha\pm1}(\gamma + \beta(\alpha\pm1)^2)^{1/2}",
+            None, "claim holds", EXACT_SQRT, _chk_pole_ratio),
+    Erratum("sec4-v-vertical-lines", S4, "display", "V on the lines of vertical rotations", "V for D/lambda on the vertical-rotation lines",
+            r"\frac{\lambda^2}{2I_3d(\alpha\pm1)^2}\Big[(\gamma + \beta(\gamma\pm1)^2)(\beta(1-z^2)+1) + \frac{(\sqrt d - (\alpha-z)(\gamma + \beta(\gamma\pm1)^2)^{1/2})^2}{\gamma^2(1-z^2)} - \frac{\sqrt d(\alpha\pm1) - (\alpha-z)k_\pm}{\gamma}2\beta(\alpha-z)k_\pm\Big] + mgR(1-\alpha z),\ k_\pm = (\gamma+\beta(1\pm\alpha)^2)^{1/2}",
+            r"\frac{\lambda^2}{2I_3d(\alpha\pm1)^2}\Big[k_\pm^2(\beta(1-z^2)+1) + \frac{(\sqrt d(\alpha\pm1) - (\alpha-z)k_\pm)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)} - \frac{\sqrt d(\alpha\pm1) - (\alpha-z)k_\pm}{\gamma}2\beta(\alpha-z)k_\pm\Big] + mgR(1-\alpha z)",
+            "wrong", EXACT_SQRT, _chk_V_lines,
+            note="Three slips: (gamma ± 1) for (alpha ± 1) twice, the factor (alpha ± 1) of sqrt(d) and the factor "
+                 "beta(alpha - z)^2 + gamma missing in the second term."),
+    Erratum("lt-integrals", S4, "(constmotionHST)", "Lagrange top", "Lagrangian and integrals of the Lagrange top",
+            r"L_3 = I_3\omega_3,\ L_z = I_1\dot\varphi\sin^2\theta + I_3\omega_3\cos\theta,\ E = \tfrac12I_1(\dot\theta^2 + \dot\varphi^2\sin^2\theta) + \tfrac12I_3\omega_3^2 + mgl\cos\theta",
+            None, "correct", LAGR, _chk_lt_integrals, tex_labels=("eq:constmotionHST",)),
+    Erratum("lt-vlt", S4, "inline", "Lagrange top", "effective potential of the Lagrange top",
+            r"V_{LT} = \frac{(L_z - L_3\cos\theta)^2}{I_1^2\sin^2\theta} + \frac{2mgl}{I_1}\cos\theta",
+            None, "correct", LAGR, _chk_lt_VLT,
+            note="Normalised for theta_dot^2: theta_dot^2 + V_LT = (2/I1)(E - L3^2/(2 I3))."),
+    Erratum("lt-a", S4, "LT list a)", "vertical rotations", "integrals of the vertical rotations",
+            r"L_z = \pm L_3 = I_3(\dot\psi \pm \dot\varphi)",
+            r"L_z = \pm L_3 = \pm I_3(\dot\psi \pm \dot\varphi)",
+            "wrong", LAGR, _chk_lt_a,
+            note="At theta = pi, L3 = I3(psi_dot - phi_dot) and Lz = -L3."),
+    Erratum("lt-b", S4, "LT list b)", "planar pendulum", "L3 = Lz = 0 gives phi_dot = 0",
+            r"L_3 = 0,\ L_z = 0\ \Rightarrow\ \omega_3 = \dot\varphi = 0", None, "claim holds", LAGR, _chk_lt_b),
+    Erratum("lt-c", S4, "LT list c)", "spherical pendulum", "turning points of the spherical pendulum",
+            r"E = \frac12\frac{L_z^2}{I_1\sin^2\theta} + mgl\cos\theta", None, "correct", LAGR, _chk_lt_c),
+    Erratum("lt-e", S4, "LT list e)", "nutation", "turning points and precession rate of the Lagrange top",
+            r"E = \frac{(L_z - L_3\cos\theta)^2}{2I_1\sin^2\theta} + \frac{L_3^2}{2I_3} + mgl\cos\theta,\ \dot\varphi = \frac{L_z - L_3\cos\theta}{I_1\sin^2\theta}",
+            None, "correct", LAGR, _chk_lt_e),
+    Erratum("lt-e-kinds", S4, "LT list e) (i)-(iii)", "nutation", "waves, cusps, loops",
+            r"\tfrac{L_z}{L_3}\notin[\cos\theta_2,\cos\theta_1],\ =\cos\theta_1,\ \in]\cos\theta_2,\cos\theta_1[",
+            None, "claim holds", "symbolic identity (sympy)", _chk_lt_kinds),
+    Erratum("list-a-ratio", S4, "list a)", "vertical rotations", "D/lambda of the vertical rotations",
+            r"\frac{D}{\lambda} = \frac{-1}{\alpha\mp1}(\gamma + \beta(\alpha\mp1)^2)^{1/2},\ \theta = 0,\pi",
+            None, "correct", EXACT_SQRT, _chk_list_a),
+    Erratum("list-b-g", S4, "list b)", "planar pendulum", "kinetic coefficient g",
+            r"g(\cos\theta) = \tfrac12[I_1 + (\alpha-\cos\theta)^2 + 1 - \cos^2\theta]",
+            r"g(\cos\theta) = \tfrac12[I_1 + mR^2((\alpha-\cos\theta)^2 + 1 - \cos^2\theta)]",
+            "wrong", EXACT, _chk_list_b_g),
+    Erratum("list-b-v", S4, "list b)", "planar pendulum", "potential at D = lambda = 0",
+            r"V(z, 0, 0) = mgR(1-\alpha\cos\theta)", None, "correct", EXACT, _chk_list_b_V),
+    Erratum("list-c-v", S4, "list c)", "lambda = 0", "potential at lambda = 0",
+            r"V(z,D,0) = \frac{D^2}{2I_3d}\Big[\beta(1-z^2) + 1 + \frac{(\alpha-z)^2}{\gamma^2(1-z^2)^2}(\beta(\alpha-z)^2+\gamma) + \frac{2\beta(\alpha-z)^2}{\gamma}\Big] + mgR(1-\alpha z)",
+            r"V(z,D,0) = \frac{D^2}{2I_3d}\Big[\beta(1-z^2) + 1 + \frac{(\alpha-z)^2}{\gamma^2(1-z^2)}(\beta(\alpha-z)^2+\gamma) + \frac{2\beta(\alpha-z)^2}{\gamma}\Big] + mgR(1-\alpha z)",
+            "wrong", EXACT, _chk_list_c_V),
+    Erratum("list-c-pole", S4, "list c)", "lambda = 0", "V(z, D, 0) is infinite at the poles",
+            r"V(z,D,0)\to+\infty,\ \theta\to0,\pi", None, "claim holds", POLY, _chk_list_c_pole),
+    Erratum("list-c-d2v", S4, "list c)", "convexity", "second derivative of V(z, D, 0)",
+            r"\frac{d^2V}{dz^2} = \frac{-2D^2\alpha}{I_3\gamma^2(1-z^2)}p(z)",
+            r"\frac{d^2V}{dz^2} = \frac{-2D^2\alpha}{I_3\gamma^2(1-z^2)^3}p(z)",
+            "wrong", POLY, _chk_list_c_d2V, note="The sign argument (p < 0 on (-1, 1)) is unaffected."),
+    Erratum("list-c-p-alpha", S4, "list c)", "convexity", "value of p at its local maximum",
+            r"p(z_1 = \alpha) = -\frac{1}{2\alpha}(\alpha^2 - 1) < 0",
+            r"p(z_1 = \alpha) = -\frac{1}{2\alpha}(\alpha^2 - 1)^2 < 0",
+            "wrong", POLY, _chk_list_c_p_alpha),
+    Erratum("list-c-p-claims", S4, "list c)", "convexity", "p < 0 on (-1, 1), V(z, D, 0) convex",
+            r"p(0) < 0,\ p'(z) = 3(z^2 - \tfrac{1+\alpha^2}{\alpha}z + 1),\ z_{1,2} = \alpha, \tfrac1\alpha,\ p\neq0\ \text{on}\ (-1,1)",
+            None, "claim holds", POLY, _chk_list_c_p_claims),
+    Erratum("list-d-d", S4, "list d)", "spherical pendulum", "Routh's integral in case d)",
+            r"D = \omega_3\sqrt{d(\theta)} = 0", r"D = I_3\omega_3\sqrt{d(\theta)} = 0",
+            "wrong", EXACT, _chk_list_d_D, note="Harmless: the conclusion omega3 = 0 is the same."),
+    Erratum("list-d-v", S4, "list d)", "spherical pendulum", "potential at D = 0",
+            r"V(z,0,\lambda) = \frac{\lambda^2}{2I_1(1-z^2)\theta}(mR^2(\alpha-z)^2 + I_1) + mgR(1-\alpha z)",
+            r"V(z,0,\lambda) = \frac{\lambda^2}{2I_1^2(1-z^2)}(mR^2(\alpha-z)^2 + I_1) + mgR(1-\alpha z)",
+            "wrong", EXACT_SQRT, _chk_list_d_V),
+    Erratum("list-d-d2v", S4, "list d)", "convexity", "second derivative of V(z, 0, lambda)",
+            r"\frac{d^2V}{dz^2} = -\frac{2\lambda^2mR^2\alpha}{I_1^2(1-z^2)^3}q(z)",
+            None, "correct", POLY, _chk_list_d_d2V, note="Correct for the corrected V(z, 0, lambda)."),
+    Erratum("list-d-q-claims", S4, "list d)", "convexity", "roots of q, convexity of V(z, 0, lambda)",
+            r"q\ \text{has two complex roots and one real root} > 1;\ q < 0\ \text{on}\ (-1,1)",
+            None, "claim holds", POLY, _chk_list_d_q_claims),
+    Erratum("list-f-phidot", S4, "list f)", "general nutation", "phi_dot in terms of D and lambda",
+            r"\dot\varphi = \frac{D}{I_1\sin^2\theta}\Big[\frac{\lambda}{D} + \frac{\alpha-\cos\theta}{\sqrt{d(\theta)}}\Big]",
+            None, "correct", EXACT_SQRT, _chk_list_f_phidot),
+    Erratum("list-f-hprime", S4, "list f)", "general nutation", "derivative of h(z) = (alpha - z)/sqrt(d)",
+            r"\frac{dh}{dz} = \frac{\gamma(1+\beta-\beta\alpha z)}{d^{3/2}}",
+            r"\frac{dh}{dz} = -\frac{\gamma(1+\beta-\beta\alpha z)}{d^{3/2}}",
+            "wrong", EXACT_SQRT, _chk_list_f_hprime, note="The monotonicity argument is unaffected."),
+    Erratum("list-f-hzero", S4, "list f)", "general nutation", "h' has no zero in (-1, 1)",
+            r"\frac{dh}{dz} = 0\Rightarrow z = \frac1\alpha + \frac{1}{\alpha\beta} > 1",
+            None, "claim holds", POLY, _chk_list_f_hzero),
+    Erratum("list-f-iii-sign", S4, "list f) (iii)", "loops", "sign of phi_dot at the turning latitudes",
+            r"\dot\varphi > 0\ \text{at}\ \theta_2,\ \dot\varphi < 0\ \text{at}\ \theta_1",
+            r"\operatorname{sign}(D)\,\dot\varphi > 0\ \text{at}\ \theta_2,\ \operatorname{sign}(D)\,\dot\varphi < 0\ \text{at}\ \theta_1",
+            "claim fails", EXACT_SQRT, _chk_list_f_iii,
+            note="Holds as printed for D > 0; for D < 0 the signs are reversed."),
+)
+
+
+def by_id(id: str) -> Erratum:
+    """The record with identifier ``id``."""
+    for r in ERRATA:
+        if r.id == id:
+            return r
+    raise ValueError(f"id: no erratum {id!r}")
+
+
+def errata_only() -> tuple[Erratum, ...]:
+    """The records whose verdict is 'wrong' or 'claim fails'."""
+    return tuple(r for r in ERRATA if r.is_erratum)
+
+
+def check_all() -> dict[str, Evidence]:
+    """Run every check; ``{id: Evidence}``."""
+    return {r.id: r.check() for r in ERRATA}
+
+
+def paper_equation_labels(path: Path | str | None = None) -> set[str]:
+    r"""The ``\label`` names inside equation environments of the paper's source.
+
+    Labels of figures are excluded (everything labelled inside ``equation``,
+    ``gather``, ``align``, ``multline`` and ``subequations`` counts).
+    """
+    path = Path(PAPER_TEX if path is None else path)
+    if not path.is_file():
+        raise ValueError(f"path: the paper's source {path} does not exist")
+    text = path.read_text()
+    out = set()
+    envs = r"(equation|gather|align|multline|subequations)\*?"
+    for m in re.finditer(r"\\begin\{" + envs + r"\}(.*?)\\end\{\1\*?\}", text, re.S):
+        out |= set(re.findall(r"\\label\{([^}]*)\}", m.group(0)))
+    return out
+
+
+def markdown_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> str:
+    """A Markdown table of the records: place, formula, verdict, correction.
+
+    Parameters
+    ----------
+    records : tuple of Erratum
+    link : bool
+        Link each erratum's verdict to its appendix section ``errata-<id>``
+        (MyST ``{ref}`` role).
+    """
+    rows = ["| id | section | place | formula | verdict | corrected |", "|---|---|---|---|---|---|"]
+    for r in records:
+        sec = r.section.split(" ")[0]
+        verdict = r.verdict
+        if link and r.is_erratum:
+            verdict = f"**{r.verdict}** ({{ref}}`evidence <errata-{r.id}>`)"
+        corr = f"${r.corrected}$" if r.corrected else ""
+        printed = f"${r.printed}$".replace("|", r"\vert ")
+        corr = corr.replace("|", r"\vert ")
+        rows.append(f"| `{r.id}` | {sec} | {r.label}: {r.locator} | {printed} | {verdict} | {corr} |"
+                    .replace("\n", " "))
+    return "\n".join(rows)
