@@ -1,0 +1,371 @@
+r"""When is pure rolling physically possible?  The friction cone along rolling motions.
+
+A rolling motion is consistent with a real contact only while
+
+* the normal force is positive, :math:`F_n > 0` (otherwise the top jumps), and
+* the tangential force lies in the Coulomb cone, :math:`|F_t| \le \mu F_n`,
+
+with a *dimensionless* Coulomb coefficient :math:`\mu` (not the viscous-type
+coefficient of :mod:`ttlib.sliding`, which has units s/m).  The smallest
+coefficient that a whole motion needs is :math:`\mu_{\rm need} = \max_t |F_t|/F_n`.
+
+Along a rolling motion with integrals :math:`(D, \lambda, E)` the contact force
+:math:`F = mg\hat z - m\,\tfrac{d}{dt}(\omega\times a)` (:func:`ttlib.equations.contact_force`)
+depends only on :math:`\theta` and the sign of :math:`\dot\theta`:
+:math:`\dot\theta^2 = (E - V)/g(\cos\theta)` and :math:`\omega_3(\theta)`,
+:math:`\dot\varphi(\theta)` are fixed by D and λ (:func:`ttlib.separation.rates`);
+:math:`F_n` and :math:`|F_t|` do not depend on φ or ψ.  So the extrema over the
+whole (quasi-periodic) motion are extrema of functions of one variable.  With
+:math:`\theta = \theta_c - \Delta\cos u` (:math:`\theta_c = (\theta_1+\theta_2)/2`,
+:math:`\Delta = (\theta_2-\theta_1)/2`) and :math:`\operatorname{sign}\dot\theta = \operatorname{sign}\sin u`,
+one loop :math:`u \in [0, 2\pi)` runs through both branches and both turning
+points as a smooth periodic function; it is sampled on a uniform u grid and the
+extrema are refined with ``scipy.optimize.elementwise.find_minimum``.
+
+The normal force has a closed form from the separation equation alone: the
+centre of mass has height :math:`R(1 - \alpha\cos\theta)`, so
+
+.. math::
+
+   F_n = mg + mR\alpha\,(\sin\theta\,\ddot\theta + \cos\theta\,\dot\theta^2),\qquad
+   \ddot\theta = -\frac{V_\theta + g_\theta\dot\theta^2}{2g},
+
+(:func:`normal_force_from_separation`), used in the tests as an independent check.
+For a steady precession :math:`F_n = mg` and the centre of mass runs on a
+horizontal circle, :math:`|F_t| = m|\dot\varphi|\,|v_{CM}| =
+mR\sin\theta\,|\dot\varphi\,(\omega_3 + \dot\varphi(\alpha - \cos\theta))|`
+(:func:`precession_friction_need`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import elementwise
+
+from . import atlas
+from . import separation as S
+from .equations import contact_force
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .simulation import Trajectory
+    from .top import TippeTop
+
+__all__ = ["FrictionNeed", "contact_force_on_motion", "friction_need", "trajectory_friction_need",
+           "normal_force_from_separation", "precession_friction_need", "turning_latitudes", "N_NODES"]
+
+#: number of uniform nodes in u ∈ [0, 2π) (both branches) on which the extrema are bracketed
+N_NODES = 48
+
+_EPS = np.finfo(float).eps
+
+
+@dataclass(frozen=True)
+class FrictionNeed:
+    r"""What a rolling motion demands of the contact (arrays of the broadcast shape of the triples).
+
+    Attributes
+    ----------
+    min_normal_force : ndarray
+        :math:`\min F_n` over the motion [N].  Pure rolling needs it positive.
+    theta_min_normal : ndarray
+        θ where it is attained [rad].
+    mu_need : ndarray
+        :math:`\max |F_t|/F_n` over the motion [-], the smallest Coulomb coefficient
+        with which the top can roll without slipping; ``inf`` where
+        ``min_normal_force <= 0`` (the top would lose contact).
+    theta_mu : ndarray
+        θ where the maximum of :math:`|F_t|/F_n` is attained [rad] (NaN where
+        ``mu_need`` is infinite).
+    theta_dot_sign_mu : ndarray
+        Sign of θ̇ there, +1 or -1 (immaterial at a turning point and for a precession, where
+        θ̇ = 0; 0 where ``mu_need`` is infinite).
+    max_tangential_force : ndarray
+        :math:`\max |F_t|` over the motion [N] (on the grid, not refined).
+    theta1, theta2 : ndarray
+        Turning latitudes of the motion [rad] (:func:`ttlib.atlas.classify`).
+    """
+
+    min_normal_force: NDArray
+    theta_min_normal: NDArray
+    mu_need: NDArray
+    theta_mu: NDArray
+    theta_dot_sign_mu: NDArray
+    max_tangential_force: NDArray
+    theta1: NDArray
+    theta2: NDArray
+
+
+def _vector_state(top: "TippeTop", theta: NDArray, sign: NDArray, D: NDArray, lam: NDArray,
+                  E: NDArray) -> NDArray:
+    r"""Vector state (ω, ê3) at φ = 0 of the motion (D, λ, E) at θ on the branch sign θ̇ = ``sign``.
+
+    :math:`\omega = -\dot\varphi\sin\theta\,\hat 1 + \dot\theta\,\hat 2 + \omega_3\hat 3` with
+    :math:`\dot\varphi\sin\theta = N/(I_1\sin\theta)`, which tends to 0 at a pole that the
+    motion reaches (there :math:`N = O(\sin^2\theta)`); it is set to 0 exactly at the pole.
+    """
+    s, c = np.sin(theta), np.cos(theta)
+    at_pole = (theta == 0.0) | (theta == np.pi)
+    s = np.where(at_pole, 0.0, s)
+    c = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, c))
+    w3 = D / (top.I3 * np.sqrt(top.gamma + top.beta * (top.alpha - c) ** 2 + top.beta * top.gamma * s**2))
+    N = lam + (top.alpha - c) * top.I3 * w3
+    with np.errstate(divide="ignore", invalid="ignore"):
+        phs = np.where(at_pole, 0.0, N / (top.I1 * np.where(at_pole, 1.0, s)))
+    gap = np.maximum(E - S.V_theta(top, theta, D, lam), 0.0)
+    gz = 0.5 * top.I3 * (top.beta * ((top.alpha - c) ** 2 + s**2) + top.gamma)
+    thd = sign * np.sqrt(gap / gz)
+    # e1 = (c, 0, -s), e2 = (0, 1, 0), e3 = (s, 0, c) at phi = 0
+    omega = np.stack([-phs * c + w3 * s, thd, phs * s + w3 * c])
+    e3 = np.stack([s, np.zeros_like(s), c])
+    return np.concatenate([omega, e3])
+
+
+def contact_force_on_motion(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike,
+                            E: ArrayLike, sign: ArrayLike = 1) -> tuple[NDArray, NDArray]:
+    r"""Normal force and magnitude of the tangential force at θ on the rolling motion (D, λ, E).
+
+    Parameters
+    ----------
+    theta : array_like
+        Inclination [rad] in the allowed region :math:`V(\cos\theta) \le E` (θ̇² is
+        clipped at 0 outside it, to absorb rounding at the turning points).
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J].
+    sign : array_like of {+1, -1, 0}
+        Sign of θ̇ (the branch); all broadcast together.
+
+    Returns
+    -------
+    F_n, F_t : ndarray
+        :math:`F_z` and :math:`|F_{xy}|` of :func:`ttlib.equations.contact_force` [N].
+    """
+    th, D, lam, E, sign = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta, D, lam, E, sign)))
+    if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
+        raise ValueError("theta must be finite and lie in [0, pi]")
+    shape = th.shape
+    y = _vector_state(top, th.ravel(), sign.ravel(), D.ravel(), lam.ravel(), E.ravel())
+    F = contact_force(top, y)
+    Fn = F[2].reshape(shape)
+    Ft = np.hypot(F[0], F[1]).reshape(shape)
+    return (Fn[()], Ft[()]) if Fn.ndim == 0 else (Fn, Ft)
+
+
+def normal_force_from_separation(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike,
+                                 E: ArrayLike) -> NDArray:
+    r"""The normal force [N] at θ from the separation equation alone (no vector equations).
+
+    :math:`F_n = mg + mR\alpha(\sin\theta\,\ddot\theta + \cos\theta\,\dot\theta^2)` with
+    :math:`\dot\theta^2 = (E-V)/g`, :math:`\ddot\theta = -(V_\theta + g_\theta\dot\theta^2)/(2g)`,
+    :math:`g_\theta = mR^2\alpha\sin\theta` and :math:`V_\theta` by the complex step
+    (:func:`ttlib.atlas.dV_dtheta`).  For :math:`0 < \theta < \pi`.
+    """
+    th, D, lam, E = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta, D, lam, E)))
+    if np.any((th <= 0) | (th >= np.pi)):
+        raise ValueError("theta must lie strictly between 0 and pi")
+    z = np.cos(th)
+    gz = S.g_coeff(top, z)
+    thd2 = np.maximum(E - S.V_theta(top, th, D, lam), 0.0) / gz
+    g_th = top.m * top.R**2 * top.alpha * np.sin(th)
+    thdd = -(atlas.dV_dtheta(top, th, D, lam) + g_th * thd2) / (2 * gz)
+    return top.m * top.g + top.m * top.R * top.alpha * (np.sin(th) * thdd + z * thd2)
+
+
+def precession_friction_need(top: "TippeTop", theta0: ArrayLike, phi_dot: ArrayLike,
+                             omega3: ArrayLike) -> NDArray:
+    r"""The Coulomb coefficient a steady precession needs, in closed form [-].
+
+    :math:`\mu = R\sin\theta_0\,|\dot\varphi\,(\omega_3 + \dot\varphi(\alpha-\cos\theta_0))|/g`:
+    the normal force is mg (the centre of mass keeps its height) and the centre of
+    mass, with speed :math:`|v_{CM}| = R\sin\theta_0|\omega_3 + \dot\varphi(\alpha - \cos\theta_0)|`,
+    runs on a horizontal circle at the rate φ̇.  It vanishes for the tumbling
+    motions (:math:`v_{CM} = 0`).  (θ0, φ̇, ω3) must be a precession
+    (:func:`ttlib.special.precession_omega3`); this is not checked.
+    """
+    th, phd, w3 = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta0, phi_dot, omega3)))
+    return top.R * np.sin(th) * np.abs(phd * (w3 + phd * (top.alpha - np.cos(th)))) / top.g
+
+
+#: distance from a pole [rad] beyond which V is evaluated accurately on a vertical-ratio line
+_POLE_OFFSET = 1e-6
+
+
+def turning_latitudes(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> tuple[NDArray, NDArray]:
+    r"""Turning latitudes θ1 ≤ θ2 of the motions (D, λ, E), also for motions through a pole (vectorised).
+
+    From :func:`ttlib.atlas.classify`, except for the nutations that pass through
+    a pole (on a vertical-ratio line, E above the minimal surface and
+    :math:`V(\pm1) < E`): there that pole is one end and the other is found by
+    :func:`ttlib.separation.turning_points` started ``1e-6`` rad off the pole.
+    (Within ~1e-14 rad of the pole the term :math:`N^2/\sin^2\theta` of V is
+    dominated by the rounding of N, which misleads a root bracket ending there.)
+
+    Raises
+    ------
+    ValueError
+        If a triple lies below the minimal surface.
+    """
+    cls = atlas.classify(top, D, lam, E)
+    D, lam, E = np.broadcast_arrays(*(np.asarray(x, float) for x in (D, lam, E)))
+    t1 = np.array(cls.theta1, dtype=float, copy=True).ravel()
+    t2 = np.array(cls.theta2, dtype=float, copy=True).ravel()
+    Df, lf, Ef = D.ravel(), lam.ravel(), E.ravel()
+    nutating = np.ravel(cls.kind) != "vertical rotation"
+    nutating &= np.ravel(cls.kind) != "precession"
+    scale = np.maximum(np.abs(Ef), top.mgR)
+    for pole in (0.0, np.pi):
+        Vp = S.V_theta(top, np.full(Df.shape, pole), Df, lf)
+        reach = np.flatnonzero(nutating & np.isfinite(Vp) & (Vp < Ef - 1e-12 * scale))
+        if reach.size == 0:
+            continue
+        off = _POLE_OFFSET if pole == 0.0 else np.pi - _POLE_OFFSET
+        a, b = S.turning_points(top, Df[reach], lf[reach], Ef[reach], theta0=np.full(reach.size, off))
+        if pole == 0.0:
+            t1[reach] = 0.0
+            t2[reach] = np.where(t2[reach] == np.pi, np.pi, b)
+        else:
+            t2[reach] = np.pi
+            t1[reach] = np.where(t1[reach] == 0.0, 0.0, a)
+    shape = D.shape
+    t1, t2 = t1.reshape(shape), t2.reshape(shape)
+    return (t1[()], t2[()]) if t1.ndim == 0 else (t1, t2)
+
+
+def _theta_of_u(th1, th2, u):
+    return np.clip(0.5 * (th1 + th2) - 0.5 * (th2 - th1) * np.cos(u), 0.0, np.pi)
+
+
+def friction_need(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
+                  n_nodes: int = N_NODES) -> FrictionNeed:
+    r"""Minimum normal force and friction coefficient needed by the rolling motions (D, λ, E), vectorised.
+
+    For each triple the turning latitudes come from :func:`turning_latitudes`;
+    :math:`F_n` and :math:`|F_t|/F_n` are sampled on ``n_nodes`` uniform nodes of
+    :math:`u \in [0, 2\pi)`, :math:`\theta = \theta_c - \Delta\cos u`,
+    :math:`\operatorname{sign}\dot\theta = \operatorname{sign}\sin u` (both branches),
+    and the extrema refined on the best grid interval with
+    ``scipy.optimize.elementwise.find_minimum``.  Precessions (θ1 = θ2) and
+    vertical rotations are constant-force motions and need no refinement.
+
+    Parameters
+    ----------
+    D, lam : array_like
+        [kg m²/s]
+    E : array_like
+        [J]; broadcast with D and lam (e.g. a (100, 100) atlas grid takes a few seconds).
+    n_nodes : int
+        Number of u nodes, at least 8.
+
+    Returns
+    -------
+    FrictionNeed
+
+    Raises
+    ------
+    ValueError
+        If a triple lies below the minimal surface (from :func:`ttlib.atlas.classify`),
+        or ``n_nodes < 8``.
+    """
+    if int(n_nodes) != n_nodes or n_nodes < 8:
+        raise ValueError(f"n_nodes must be an integer >= 8, got {n_nodes!r}")
+    n_nodes = int(n_nodes)
+    D, lam, E = np.broadcast_arrays(*(np.asarray(x, float) for x in (D, lam, E)))
+    shape = D.shape
+    Df, lf, Ef = D.ravel(), lam.ravel(), E.ravel()
+    t1, t2 = turning_latitudes(top, Df, lf, Ef)
+    n = Df.size
+    u = 2 * np.pi * np.arange(n_nodes) / n_nodes
+
+    def forces(uu, rows):
+        th = _theta_of_u(t1[rows, None] if uu.ndim == 2 else t1[rows],
+                         t2[rows, None] if uu.ndim == 2 else t2[rows], uu)
+        sgn = np.where(np.sin(uu) < -1e-15, -1.0, 1.0)   # at u = 0, pi: theta_dot = 0 unless a pole is passed
+        b = (lambda x: x[rows, None]) if uu.ndim == 2 else (lambda x: x[rows])
+        sgn = sgn * b(moving)            # precessions, vertical rotations: theta_dot = 0 (not rounding of E - V)
+        return th, sgn, contact_force_on_motion(top, th, b(Df), b(lf), b(Ef), sgn)
+
+    moving = t2 > t1
+    rows = np.arange(n)
+    th_g, sgn_g, (Fn_g, Ft_g) = forces(np.broadcast_to(u, (n, n_nodes)), rows)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio_g = np.where(Fn_g > 0, Ft_g / Fn_g, np.inf)
+    k_n = np.argmin(Fn_g, axis=1)
+    k_r = np.argmax(ratio_g, axis=1)
+    Fn_min = Fn_g[rows, k_n].copy()
+    th_n = th_g[rows, k_n].copy()
+    mu = ratio_g[rows, k_r].copy()
+    th_mu = th_g[rows, k_r].copy()
+    sg_mu = sgn_g[rows, k_r].copy()
+    Ft_max = Ft_g.max(axis=1)
+    step = 2 * np.pi / n_nodes
+
+    def refine(k, objective, rows_sel):
+        """find_minimum of objective(u, rows) on (u_k - step, u_k, u_k + step) for rows_sel."""
+        if rows_sel.size == 0:
+            return None
+        uk = u[k[rows_sel]]
+        res = elementwise.find_minimum(lambda x, r: objective(x, r.astype(int)),
+                                       (uk - step, uk, uk + step), args=(rows_sel.astype(float),),
+                                       tolerances=dict(xatol=1e-12, xrtol=4 * _EPS))
+        return res
+
+    # minimum of the normal force
+    sel = np.flatnonzero(moving)
+    res = refine(k_n, lambda x, r: forces(x, r)[2][0], sel)
+    if res is not None:
+        better = res.f_x < Fn_min[sel]
+        Fn_min[sel] = np.where(better, res.f_x, Fn_min[sel])
+        th_n[sel] = np.where(better, _theta_of_u(t1[sel], t2[sel], res.x), th_n[sel])
+    # maximum of |F_t|/F_n, where the top keeps contact
+    sel = np.flatnonzero(moving & (Fn_min > 0))
+
+    def neg_ratio(x, r):
+        Fn, Ft = forces(x, r)[2]
+        return -Ft / Fn
+
+    res = refine(k_r, neg_ratio, sel)
+    if res is not None:
+        better = -res.f_x > mu[sel]
+        mu[sel] = np.where(better, -res.f_x, mu[sel])
+        th_mu[sel] = np.where(better, _theta_of_u(t1[sel], t2[sel], res.x), th_mu[sel])
+        sg_mu[sel] = np.where(better, np.where(np.sin(res.x) < -1e-15, -1.0, 1.0), sg_mu[sel])
+    lost = Fn_min <= 0
+    mu = np.where(lost, np.inf, mu)
+    th_mu = np.where(lost, np.nan, th_mu)
+    sg_mu = np.where(lost, 0.0, sg_mu)
+
+    def out(x):
+        x = np.asarray(x).reshape(shape)
+        return x[()] if x.ndim == 0 else x
+
+    return FrictionNeed(min_normal_force=out(Fn_min), theta_min_normal=out(th_n), mu_need=out(mu),
+                        theta_mu=out(th_mu), theta_dot_sign_mu=out(sg_mu), max_tangential_force=out(Ft_max),
+                        theta1=out(t1), theta2=out(t2))
+
+
+def trajectory_friction_need(traj: "Trajectory") -> dict[str, float]:
+    r"""Minimum normal force and :math:`\max|F_t|/F_n` over a sampled trajectory.
+
+    Taken over the samples of :attr:`ttlib.simulation.Trajectory.force` (so it is
+    only as fine as the sampling).
+
+    Returns
+    -------
+    dict
+        ``min_normal_force`` [N], ``theta_min_normal`` [rad], ``mu_need`` [-] (``inf`` if
+        the normal force is not positive somewhere), ``theta_mu`` [rad].
+    """
+    Fn = np.asarray(traj.normal_force)
+    Ft = np.hypot(*np.asarray(traj.tangential_force).T)
+    k = int(np.argmin(Fn))
+    if Fn[k] <= 0:
+        return {"min_normal_force": float(Fn[k]), "theta_min_normal": float(traj.theta[k]),
+                "mu_need": float("inf"), "theta_mu": float("nan")}
+    ratio = Ft / Fn
+    j = int(np.argmax(ratio))
+    return {"min_normal_force": float(Fn[k]), "theta_min_normal": float(traj.theta[k]),
+            "mu_need": float(ratio[j]), "theta_mu": float(traj.theta[j])}
