@@ -104,6 +104,21 @@ def test_stability_changes_at_threshold(top, mu, pole):
         assert above < 0 < below
 
 
+def test_vectorised_eigenvalues_equal_scalar_ones():
+    top = DEFAULT_TOP
+    w = np.array([[-80.0, -20.0, 5.0], [30.0, 60.0, 150.0]])
+    for pole in (1, -1):
+        ev = A.linearised_sliding_eigenvalues(top, w, pole, 0.4)
+        assert ev.shape == (2, 3, 3)
+        for idx in np.ndindex(w.shape):
+            M = A.linearised_sliding_matrix(top, float(w[idx]), pole, 0.4)
+            direct = np.linalg.eigvals(M)
+            assert np.allclose(np.sort_complex(ev[idx]), np.sort_complex(direct), rtol=1e-12, atol=1e-10)
+            assert A.growth_rate(top, w[idx], pole, 0.4) == direct.real.max()
+    with pytest.raises(ValueError, match="omega3 must be finite"):
+        A.growth_rate(top, [np.nan], 1, 0.3)
+
+
 def test_thresholds_infinite_outside_the_inverting_range():
     t1 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=0.6 * 8e-6, I3=8e-6)   # gamma < 1 - alpha
     assert A.vertical_spin_threshold(t1, 1) == np.inf
@@ -122,8 +137,9 @@ def test_threshold_against_sliding_simulation(pole, f, mu, t_end, stable):
     """Tilted 0.02 rad off the vertical spin: the tilt dies out on the stable side and grows on the other."""
     top = DEFAULT_TOP
     lam = f * A.vertical_spin_threshold(top, pole)
-    y0 = A.vertical_spin_state(top, pole, lam, 0.02)
-    tr = simulate_sliding(top, y0, np.linspace(0, t_end, 401), mu, rtol=1e-10, atol=1e-12)
+    (tr,) = A.perturbed_vertical_spins(top, pole, [lam], 0.02, np.linspace(0, t_end, 401), mu,
+                                       rtol=1e-10, atol=1e-12)
+    assert np.isclose(tr.lam[0], lam, rtol=1e-12)
     assert tr.contact_lost_at is None and tr.singular_at is None
     tilt = np.abs(np.arcsin(np.hypot(tr.e3[:, 0], tr.e3[:, 1])))
     late = tilt[-40:].max()
@@ -176,10 +192,11 @@ def test_tumbling_branch_joins_the_thresholds():
 def test_asymptotic_inclination_against_long_simulation():
     """Below the inversion threshold the sliding top ends on the predicted tumbling state."""
     top = DEFAULT_TOP
-    tr = simulate_sliding(top, [0.1, 0, 0, 0, 0, 60.0], np.linspace(0, 30, 301), 0.3, rtol=1e-10, atol=1e-12)
-    pred = A.asymptotic_inclination(top, tr.lam[0])
+    lam, th_end = A.final_inclinations(top, [60.0], 0.3, 30.0)
+    assert np.isclose(lam[0], (np.cos(0.1) - top.alpha) * top.I3 * 60.0, rtol=1e-12)
+    pred = A.asymptotic_inclination(top, lam[0])
     assert 0 < pred < np.pi
-    assert abs(tr.theta[-1] - pred) < 1e-3
+    assert abs(th_end[0] - pred) < 1e-3
     assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_threshold(top, 1)) == 0.0
     assert A.asymptotic_inclination(top, 2 * A.inverted_spin_threshold(top)) == np.pi
 

@@ -51,10 +51,11 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 if TYPE_CHECKING:  # pragma: no cover
+    from .sliding import SlidingTrajectory
     from .top import TippeTop
 
 __all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sliding_eigenvalues",
-           "pole_wobble_period",
+           "pole_wobble_period", "growth_rate", "perturbed_vertical_spins", "final_inclinations",
            "vertical_spin_lambda", "vertical_spin_threshold", "inverted_spin_threshold",
            "tumbling_states", "tumbling_inclination", "asymptotic_inclination", "vertical_spin_state"]
 
@@ -133,20 +134,28 @@ def symbolic_linearisation(pole: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, s
 
 
 @lru_cache(maxsize=2)
-def _matrix_function(pole: int):
+def _matrix_coefficients(pole: int):
+    r"""Functions of the parameters giving :math:`M_0, M_1, M_2` with :math:`M = M_0 + M_1\omega_3 + M_2\omega_3^2`."""
     _, M, s = symbolic_linearisation(pole)
-    return sp.lambdify([s[k] for k in ("m", "R", "alpha", "I1", "I3", "g", "mu", "omega3")], M, "numpy")
+    w = s["omega3"]
+    polys = [sp.Poly(sp.expand(e), w) for e in M]
+    if max(p.degree() for p in polys) > 2:  # pragma: no cover - a property of the derivation
+        raise RuntimeError("the linearisation is not quadratic in omega3")
+    coeff = [sp.Matrix(3, 3, [p.coeff_monomial(w**k) for p in polys]) for k in range(3)]
+    args = [s[k] for k in ("m", "R", "alpha", "I1", "I3", "g", "mu")]
+    return [sp.lambdify(args, c, "numpy") for c in coeff]
 
 
-def linearised_sliding_matrix(top: "TippeTop", omega3: float, pole: int, mu: float) -> NDArray:
-    r"""The complex 3×3 matrix M of the linearisation about a vertical spin.
+def linearised_sliding_matrix(top: "TippeTop", omega3: ArrayLike, pole: int, mu: float) -> NDArray:
+    r"""The complex 3×3 matrix M of the linearisation about a vertical spin, vectorised over ω3.
 
     :math:`\dot\xi = M\xi` for :math:`\xi = (e_x+ie_y, \omega_x+i\omega_y, v_x+iv_y)`
-    (:func:`symbolic_linearisation`), numerically.
+    (:func:`symbolic_linearisation`); M is quadratic in ω3 and is evaluated as
+    :math:`M_0 + M_1\omega_3 + M_2\omega_3^2`.
 
     Parameters
     ----------
-    omega3 : float
+    omega3 : array_like, shape S
         Spin :math:`\omega\cdot\hat 3` [rad/s].
     pole : int
         +1 (θ = 0) or -1 (θ = π).
@@ -155,27 +164,36 @@ def linearised_sliding_matrix(top: "TippeTop", omega3: float, pole: int, mu: flo
 
     Returns
     -------
-    ndarray, shape (3, 3), complex
+    ndarray, shape S + (3, 3), complex
     """
     pole = _check_pole(pole)
     mu = _check_mu(mu)
-    return np.array(_matrix_function(pole)(top.m, top.R, top.alpha, top.I1, top.I3, top.g, mu,
-                                           float(omega3)), dtype=complex)
+    w = np.asarray(omega3, dtype=float)[..., None, None]
+    if not np.all(np.isfinite(w)):
+        raise ValueError("omega3 must be finite")
+    M0, M1, M2 = (np.array(f(top.m, top.R, top.alpha, top.I1, top.I3, top.g, mu), dtype=complex)
+                  for f in _matrix_coefficients(pole))
+    return M0 + M1 * w + M2 * w**2
 
 
-def linearised_sliding_eigenvalues(top: "TippeTop", omega3: float, pole: int, mu: float) -> NDArray:
+def linearised_sliding_eigenvalues(top: "TippeTop", omega3: ArrayLike, pole: int, mu: float) -> NDArray:
     r"""Eigenvalues [1/s] of the linearised sliding top at a vertical spin, sorted by real part (largest first).
 
     The real 6-dimensional system has these three and their complex
     conjugates.  The spin is asymptotically stable (linearly) if all real
-    parts are negative.
+    parts are negative.  Vectorised over ``omega3``.
 
     Returns
     -------
-    ndarray, shape (3,), complex
+    ndarray, shape S + (3,), complex
     """
     ev = np.linalg.eigvals(linearised_sliding_matrix(top, omega3, pole, mu))
-    return ev[np.argsort(-ev.real)]
+    return np.take_along_axis(ev, np.argsort(-ev.real, axis=-1), axis=-1)
+
+
+def growth_rate(top: "TippeTop", omega3: ArrayLike, pole: int, mu: float) -> NDArray:
+    r"""The largest real part of the eigenvalues [1/s] (negative: asymptotically stable), vectorised over ω3."""
+    return linearised_sliding_eigenvalues(top, omega3, pole, mu)[..., 0].real
 
 
 def pole_wobble_period(top: "TippeTop", omega3: float, pole: int, mu: float) -> float:
@@ -188,7 +206,7 @@ def pole_wobble_period(top: "TippeTop", omega3: float, pole: int, mu: float) -> 
     :math:`2\pi/|\operatorname{Im}s_1 - \operatorname{Im}s_2|` of the two modes with
     the largest real parts.
     """
-    ev = linearised_sliding_eigenvalues(top, omega3, pole, mu)
+    ev = linearised_sliding_eigenvalues(top, float(omega3), pole, mu)
     return float(2.0 * np.pi / abs(ev[0].imag - ev[1].imag))
 
 
@@ -318,3 +336,59 @@ def asymptotic_inclination(top: "TippeTop", lam: float) -> float:
     if lam >= vertical_spin_threshold(top, -1):
         return float(np.pi)
     return tumbling_inclination(top, lam)
+
+
+# ----------------------------------------------------------------------------- simulations
+def perturbed_vertical_spins(top: "TippeTop", pole: int, lam: ArrayLike, tilt: float, t: ArrayLike,
+                             mu: float, **kwargs) -> list["SlidingTrajectory"]:
+    r"""Sliding runs from the tilted vertical spins :func:`vertical_spin_state` with the given λ values.
+
+    Parameters
+    ----------
+    lam : array_like, shape (k,)
+        Jellett's λ of each run [kg m²/s].
+    tilt : float
+        Initial distance of the axis from the pole [rad].
+    t : array_like
+        Output times [s].
+    mu : float
+        Friction coefficient [s/m].
+    **kwargs
+        Passed to :func:`ttlib.sliding.simulate_sliding`.
+
+    Returns
+    -------
+    list of SlidingTrajectory
+    """
+    from .sliding import simulate_sliding
+    return [simulate_sliding(top, vertical_spin_state(top, pole, la, tilt), t, mu, **kwargs)
+            for la in np.atleast_1d(np.asarray(lam, dtype=float))]
+
+
+def final_inclinations(top: "TippeTop", omega3: ArrayLike, mu: float, t_end: float, *,
+                       theta0: float = 0.1, rtol: float = 1e-9, atol: float = 1e-12) -> tuple[NDArray, NDArray]:
+    r"""λ and the inclination reached at ``t_end`` by sliding runs from :math:`(\theta_0, 0, 0, 0, 0, \omega_3)`.
+
+    Parameters
+    ----------
+    omega3 : array_like, shape (k,)
+        Initial spins [rad/s].
+    mu : float
+        Friction coefficient [s/m].
+    t_end : float
+        Duration of each run [s]; a run that stops early (lift-off) reports ``nan``.
+
+    Returns
+    -------
+    lam, theta_end : ndarray, shape (k,)
+        [kg m²/s, rad].
+    """
+    from .sliding import simulate_sliding
+    w = np.atleast_1d(np.asarray(omega3, dtype=float))
+    lam = np.empty(w.size)
+    th = np.empty(w.size)
+    for i, wi in enumerate(w):
+        tr = simulate_sliding(top, [theta0, 0.0, 0.0, 0.0, 0.0, wi], [0.0, t_end], mu, rtol=rtol, atol=atol)
+        lam[i] = tr.lam[0]
+        th[i] = tr.theta[-1] if tr.t[-1] == t_end else np.nan
+    return lam, th
