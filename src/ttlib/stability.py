@@ -1,0 +1,351 @@
+r"""Stationary motions of the rolling top and their stability.
+
+The stationary motions are the *precessions* (θ ≡ θ0, constant φ̇ and ω3),
+among them the *tumbling* motions with the centre of mass at rest, and the
+*vertical spins* at θ = 0 (centre of mass low) and θ = π (inverted).
+
+**Vertical spins.**  Linearising the vector equations (Proposition 1,
+:func:`ttlib.equations.vector_rhs`) about :math:`\omega = \sigma\omega_3\hat z`,
+:math:`\hat 3 = \sigma\hat z` (:math:`\sigma = \pm1`) in the four transverse
+components :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)` gives (derived in
+:func:`vertical_spin_characteristic`) the characteristic polynomial
+:math:`s^4 + p\,s^2 + q` with
+
+.. math::
+
+   K = I_1 + mR^2(\alpha - \sigma)^2,\quad J = I_3 + mR^2(1 - \sigma\alpha),\quad
+   p = \frac{J^2\omega_3^2 + 2\sigma mgR\alpha K}{K^2},\quad q = \Bigl(\frac{mgR\alpha}{K}\Bigr)^2 .
+
+All four roots are imaginary (spectral stability) iff :math:`p > 0` and
+:math:`p^2 \ge 4q`.  At θ = 0 this always holds; at θ = π it holds iff
+
+.. math:: \omega_3^2 > \omega_c^2 = \frac{4\,mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}{(I_3 + mR^2(1+\alpha))^2},
+
+the same threshold as the energy (Routh) criterion :math:`\partial_\theta^2 V > 0`
+at the pole on the vertical-ratio line (:func:`vertical_spin_energy_criterion`).
+
+**Precessions.**  With D and λ fixed, :math:`E = g\dot\theta^2 + V` is a
+one-degree-of-freedom system, so the precession at θ0 is stable (within its
+(D, λ)) iff θ0 is a strict local minimum of V, and small nutations have
+:math:`\nu^2 = V''(\theta_0)/(2g(\cos\theta_0))`.  :func:`precession_eigenvalues`
+linearises the coordinate equations numerically instead; two eigenvalues vanish
+(the neighbouring precessions) and the others are :math:`\pm i\nu`.
+
+**Tumbling.**  A precession with :math:`v_{CM} = -\omega\times a = 0`, i.e.
+:math:`\omega_3 = -\dot\varphi(\alpha - \cos\theta_0)`; inserted into the
+precession condition :math:`P\dot\varphi^2 - Q\omega_3\dot\varphi = mgR\alpha`
+(:func:`ttlib.special.precession_omega3`) it gives
+:math:`\dot\varphi^2 = mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha - \cos\theta_0))`.
+The contact force of a tumbling motion is mg ẑ: it needs no friction at all.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+import numpy as np
+import sympy as sp
+from numpy.typing import NDArray
+
+from . import symbolic as Sy
+from .equations import euler_rhs, vector_rhs
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "vertical_spin_energy_criterion",
+           "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
+           "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_phi_dot", "tumbling_state",
+           "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin"]
+
+
+def _pole(pole: int) -> int:
+    if pole not in (1, -1):
+        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    return int(pole)
+
+
+# ----------------------------------------------------------------------------- symbolic
+def _positive(expr: sp.Expr) -> bool:
+    """Whether a root ω3² is positive: its sign at a sample top (m = R = g = I3 = 1, I1 = 3/4, α = 1/3).
+
+    The roots found here are products and quotients of factors of fixed sign for
+    every physical top (they are checked for random tops numerically in the tests),
+    so the sample decides.
+    """
+    sample = {Sy.m: 1, Sy.R: 1, Sy.g: 1, Sy.I3: 1, Sy.I1: sp.Rational(3, 4), Sy.alpha: sp.Rational(1, 3)}
+    return bool(expr.subs(sample) > 0)
+
+
+@lru_cache(maxsize=None)
+def vertical_spin_characteristic(pole: int) -> dict:
+    r"""Linearisation of Proposition 1 about the vertical spin at ``pole`` (+1: θ = 0, -1: θ = π), in sympy.
+
+    The vector equations :math:`M\dot\omega = b`, :math:`\dot{\hat 3} = \omega\times\hat 3`
+    (with :math:`M`, :math:`b` as in :mod:`ttlib.equations`) are linearised about
+    :math:`\omega = \sigma\omega_3\hat z`, :math:`\hat 3 = \sigma\hat z`, where
+    :math:`b = 0` and so :math:`\delta\dot\omega = M_0^{-1}\delta b`.  The
+    perturbations of :math:`\omega_z` and :math:`\hat 3_z` decouple (to first order
+    :math:`\delta\hat 3_z = 0` by :math:`|\hat 3| = 1`, and :math:`\delta\dot\omega_z = 0`).
+
+    Returns
+    -------
+    dict
+        ``jacobian`` (4×4 in :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)`),
+        ``charpoly`` (in ``s``), ``p``, ``q`` (:math:`s^4 + ps^2 + q`),
+        ``symbols`` ``(s, omega_3)``.
+    """
+    sg = _pole(pole)
+    m, R, al, I1, I3, g = Sy.m, Sy.R, Sy.alpha, Sy.I1, Sy.I3, Sy.g
+    w = sp.Symbol("omega_3", real=True)
+    s = sp.Symbol("s")
+    o = sp.Matrix(sp.symbols("omega_x omega_y omega_z", real=True))
+    e = sp.Matrix(sp.symbols("n_x n_y n_z", real=True))
+    zhat = sp.Matrix([0, 0, 1])
+    a = R * (al * e - zhat)
+    edot = o.cross(e)
+    adot = R * al * edot
+    b = m * g * a.cross(zhat) - m * a.cross(o.cross(adot)) - (I3 - I1) * o.dot(e) * edot
+    M = (I1 + m * a.dot(a)) * sp.eye(3) + (I3 - I1) * e * e.T - m * a * a.T
+    X = [o[0], o[1], e[0], e[1]]
+    at = {o[0]: 0, o[1]: 0, o[2]: sg * w, e[0]: 0, e[1]: 0, e[2]: sg}
+    M0 = M.subs(at)
+    Jw = M0.LUsolve(b.jacobian(X).subs(at))[:2, :]
+    Je = edot[:2, :].jacobian(X).subs(at)
+    J = sp.Matrix.vstack(Jw, Je).applyfunc(sp.cancel)
+    cp = J.charpoly(s)
+    coeffs = cp.all_coeffs()
+    assert len(coeffs) == 5 and coeffs[1] == 0 and coeffs[3] == 0, "expected an even quartic"
+    return {"jacobian": J, "charpoly": sp.factor(cp.as_expr()), "p": sp.factor(coeffs[2]),
+            "q": sp.factor(coeffs[4]), "symbols": (s, w)}
+
+
+@lru_cache(maxsize=None)
+def vertical_spin_threshold_symbolic(pole: int = -1) -> sp.Expr:
+    r"""The critical :math:`\omega_3^2` of the vertical spin from :func:`vertical_spin_characteristic`.
+
+    The discriminant condition :math:`p^2 - 4q = 0` with :math:`p > 0`, solved
+    for :math:`\omega_3^2`.  At θ = π it is
+    :math:`4mgR\alpha(I_1 + mR^2(1+\alpha)^2)/(I_3 + mR^2(1+\alpha))^2`; at θ = 0 the
+    only root is :math:`\omega_3^2 = 0` (stable for every spin), returned as 0.
+    """
+    c = vertical_spin_characteristic(pole)
+    _, w = c["symbols"]
+    W = sp.Symbol("W", positive=True)       # omega_3^2
+    disc = sp.factor(sp.together(c["p"] ** 2 - 4 * c["q"]).subs(w**2, W))
+    num = sp.numer(sp.together(disc))
+    roots = [r for r in sp.solve(num, W) if r != 0 and _positive(r)]
+    if not roots:
+        return sp.Integer(0)
+    (root,) = roots
+    return sp.factor(root)
+
+
+@lru_cache(maxsize=None)
+def vertical_spin_energy_criterion(pole: int = -1) -> dict:
+    r""":math:`\partial^2_\theta V` at the pole on its vertical-ratio line, from :func:`ttlib.symbolic.separation`.
+
+    On the line :math:`D = I_3\omega_3\sqrt{d(\sigma)}`, :math:`\lambda = -(\alpha - \sigma)I_3\omega_3`
+    (the integrals of the vertical spin with spin ω3) V is finite at the pole.
+    With :math:`z = \sigma(1-\epsilon)`, :math:`\epsilon = 1 - \cos(\theta - \theta_{\rm pole})
+    \approx (\theta-\theta_{\rm pole})^2/2`, :math:`V = V_0 + V_1\epsilon + O(\epsilon^2)`, so
+    :math:`\partial^2_\theta V = V_1`; the square root :math:`\sqrt{I_3^2 d(z)}` in V is replaced
+    by its Taylor polynomial of second order in ε, exact to the order needed; V is then a
+    rational function of ε and :math:`V_1` follows from the two lowest coefficients of its
+    numerator and denominator.
+
+    Returns
+    -------
+    dict
+        ``d2V`` (in ``omega_3`` and the parameters), ``threshold`` (the ω3² where it vanishes, or 0
+        if it is positive for every spin), ``symbols`` ``(omega_3,)``.
+    """
+    sg = _pole(pole)
+    sep = Sy.separation()
+    z, D, lam, _ = sep["symbols"]
+    V, d = sep["V"], sep["d"]
+    I3, al = Sy.I3, Sy.alpha
+    w = sp.Symbol("omega_3", real=True)
+    eps = sp.Symbol("epsilon", positive=True)
+    d0 = d.subs(z, sg)
+    Vl = V.subs({D: I3 * w * sp.sqrt(d0), lam: -(al - sg) * I3 * w}).subs(z, sg * (1 - eps))
+    roots = [x for x in Vl.atoms(sp.Pow) if x.exp == sp.Rational(1, 2) and x.has(eps)]
+    for r in roots:
+        base = sp.expand(r.base)
+        b0 = base.subs(eps, 0)
+        db = base - b0
+        Vl = Vl.subs(r, sp.sqrt(b0) * (1 + db / (2 * b0) - db**2 / (8 * b0**2)))
+    # V is now rational in eps, num/den with both starting at the same power k0 (V is finite at the pole)
+    num, den = (sp.Poly(sp.expand(x), eps) for x in sp.fraction(sp.together(Vl)))
+    k0 = min(mono[0] for mono in den.monoms())
+    n0, n1 = num.coeff_monomial(eps**k0), num.coeff_monomial(eps ** (k0 + 1))
+    d0_, d1 = den.coeff_monomial(eps**k0), den.coeff_monomial(eps ** (k0 + 1))
+    assert all(mono[0] >= k0 for mono in num.monoms()), "V is not finite at the pole"
+    V1 = sp.factor(sp.cancel((n1 * d0_ - n0 * d1) / d0_**2))
+    W = sp.Symbol("W", positive=True)
+    sol = [r for r in sp.solve(sp.numer(sp.together(V1)).subs(w**2, W), W) if _positive(r)]
+    thr = sp.factor(sol[0]) if sol else sp.Integer(0)
+    return {"d2V": V1, "threshold": thr, "symbols": (w,)}
+
+
+# ----------------------------------------------------------------------------- numeric, vertical spins
+def _KJ(top: "TippeTop", pole: int) -> tuple[float, float]:
+    mR2 = top.m * top.R**2
+    return top.I1 + mR2 * (top.alpha - pole) ** 2, top.I3 + mR2 * (1.0 - pole * top.alpha)
+
+
+def vertical_spin_coefficients(top: "TippeTop", omega3: float, pole: int = -1) -> tuple[float, float]:
+    r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` [1/s², 1/s⁴] (closed form of the module docstring)."""
+    pole = _pole(pole)
+    K, J = _KJ(top, pole)
+    G = top.mgR * top.alpha
+    return (J**2 * omega3**2 + 2 * pole * G * K) / K**2, (G / K) ** 2
+
+
+def vertical_spin_threshold(top: "TippeTop", pole: int = -1) -> float:
+    r"""The critical spin :math:`\omega_c` [rad/s] above which the vertical spin at ``pole`` is spectrally stable.
+
+    :math:`\omega_c = 2\sqrt{mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}/(I_3 + mR^2(1+\alpha))` at θ = π
+    (``pole=-1``); 0 at θ = 0 (``pole=+1``), stable for every spin.
+    """
+    pole = _pole(pole)
+    if pole == 1:
+        return 0.0
+    K, J = _KJ(top, pole)
+    return float(2.0 * np.sqrt(top.mgR * top.alpha * K) / J)
+
+
+def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int = -1, h: float = 1e-6) -> NDArray:
+    r"""Jacobian of :func:`ttlib.equations.vector_rhs` at the vertical spin, numerically, 4×4.
+
+    Central differences in :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)` (with
+    :math:`\hat 3_z = \sigma`: normalised to first order), steps ``h`` times the
+    natural scales :math:`\sqrt{g/R} + |\omega_3|` and 1.  Independent of the sympy
+    derivation (which the tests compare it with).
+    """
+    pole = _pole(pole)
+    omega3 = float(omega3)
+    if not np.isfinite(omega3):
+        raise ValueError("omega3 must be finite")
+    y0 = np.array([0.0, 0.0, pole * omega3, 0.0, 0.0, float(pole)])
+    idx = [0, 1, 3, 4]
+    scale = [np.sqrt(top.g / top.R) + abs(omega3)] * 2 + [1.0, 1.0]
+    J = np.empty((4, 4))
+    for j, (k, sc) in enumerate(zip(idx, scale)):
+        dy = np.zeros(6)
+        dy[k] = h * sc
+        J[:, j] = (vector_rhs(top, 0.0, y0 + dy)[idx] - vector_rhs(top, 0.0, y0 - dy)[idx]) / (2 * h * sc)
+    return J
+
+
+def vertical_spin_eigenvalues(top: "TippeTop", omega3: float, pole: int = -1) -> NDArray:
+    r"""The four eigenvalues [1/s] of the linearised vertical spin, from the closed-form :math:`s^4 + ps^2 + q`.
+
+    Sorted by real part, then imaginary part.  Stable spins have all real parts 0.
+    """
+    p, q = vertical_spin_coefficients(top, float(omega3), pole)
+    s2 = np.roots([1.0, p, q]).astype(complex)
+    s = np.concatenate([np.sqrt(s2), -np.sqrt(s2)])
+    return s[np.lexsort((s.imag, s.real))]
+
+
+def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int = -1) -> bool:
+    r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`."""
+    p, q = vertical_spin_coefficients(top, float(omega3), pole)
+    return bool(p > 0 and p * p >= 4 * q)
+
+
+# ----------------------------------------------------------------------------- tumbling
+def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
+    r"""The azimuthal rate φ̇ > 0 [rad/s] of the tumbling motion (centre of mass at rest) at θ0.
+
+    :math:`\dot\varphi^2 = mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha-\cos\theta_0))`, with
+    :math:`\omega_3 = -\dot\varphi(\alpha-\cos\theta_0)`; the motion with −φ̇, −ω3 is its mirror image.
+
+    Raises
+    ------
+    ValueError
+        If θ0 is not in (0, π) or :math:`I_1\cos\theta_0 + I_3(\alpha-\cos\theta_0) \le 0`
+        (no tumbling motion at that inclination).
+    """
+    theta0 = float(theta0)
+    if not (np.isfinite(theta0) and 0.0 < theta0 < np.pi):
+        raise ValueError(f"theta0 must lie strictly between 0 and pi, got {theta0!r}")
+    c = np.cos(theta0)
+    den = top.I1 * c + top.I3 * (top.alpha - c)
+    if den <= 0.0:
+        raise ValueError(f"no tumbling motion at theta0 = {theta0:.6g}: I1 cos(theta0) + I3 (alpha - cos(theta0)) "
+                         f"= {den:.6g} is not positive")
+    return float(np.sqrt(top.mgR * top.alpha / den))
+
+
+def tumbling_state(top: "TippeTop", theta0: float) -> NDArray:
+    """Euler state ``(theta0, 0, 0, 0, phi_dot, omega3)`` of the tumbling motion at θ0 (:func:`tumbling_phi_dot`)."""
+    phd = tumbling_phi_dot(top, theta0)
+    return np.array([float(theta0), 0.0, 0.0, 0.0, phd, -phd * (top.alpha - np.cos(theta0))])
+
+
+# ----------------------------------------------------------------------------- precessions
+def precession_jacobian(top: "TippeTop", theta0: float, phi_dot: float, omega3: float,
+                        h: float = 1e-6) -> NDArray:
+    r"""Jacobian of the coordinate equations in :math:`(\theta, \dot\theta, \dot\varphi, \omega_3)` at a precession.
+
+    φ and ψ are cyclic, so a precession is an equilibrium of the reduced system
+    :math:`(\dot\theta, \ddot\theta, \ddot\varphi, \dot\omega_3)` of
+    :func:`ttlib.equations.euler_rhs`; central differences with relative steps ``h``.
+    """
+    theta0 = float(theta0)
+    if not (np.isfinite(theta0) and 0.0 < theta0 < np.pi):
+        raise ValueError(f"theta0 must lie strictly between 0 and pi, got {theta0!r}")
+    y0 = np.array([theta0, 0.0, 0.0, 0.0, float(phi_dot), float(omega3)])
+    idx = [0, 3, 4, 5]
+    rate = np.sqrt(top.g / top.R) + abs(phi_dot) + abs(omega3)
+    scale = [1.0, rate, rate, rate]
+    J = np.empty((4, 4))
+    for j, (k, sc) in enumerate(zip(idx, scale)):
+        dy = np.zeros(6)
+        dy[k] = h * sc
+        fp, fm = euler_rhs(top, 0.0, y0 + dy), euler_rhs(top, 0.0, y0 - dy)
+        col = (fp - fm) / (2 * h * sc)
+        J[:, j] = [col[0], col[3], col[4], col[5]]
+    return J
+
+
+def precession_eigenvalues(top: "TippeTop", theta0: float, phi_dot: float, omega3: float) -> NDArray:
+    """Eigenvalues [1/s] of :func:`precession_jacobian`, sorted by |value| (two are ~0)."""
+    ev = np.linalg.eigvals(precession_jacobian(top, theta0, phi_dot, omega3))
+    return ev[np.argsort(np.abs(ev))]
+
+
+def precession_is_stable(top: "TippeTop", theta0: float, phi_dot: float, omega3: float) -> bool:
+    r"""Whether the precession is a strict local minimum of V: :math:`V''(\theta_0) > 0` at its own (D, λ).
+
+    :math:`V''` by central differences of the exact complex-step derivative
+    (:func:`ttlib.atlas.dV_dtheta`).
+    """
+    from .atlas import dV_dtheta
+    from .integrals import integrals
+    D, lam, _ = integrals(top, theta0, 0.0, phi_dot, omega3)
+    dth = 1e-6 * max(theta0, 1e-3)
+    d2 = (dV_dtheta(top, theta0 + dth, D, lam) - dV_dtheta(top, theta0 - dth, D, lam)) / (2 * dth)
+    return bool(d2 > 0)
+
+
+# ----------------------------------------------------------------------------- check by simulation
+def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int = -1, tilt: float = 1e-3):
+    r"""Simulate the vertical spin at ``pole`` with spin ω3 [rad/s] started with the axis tilted by ``tilt`` [rad].
+
+    Initial Euler state :math:`(\theta_{\rm pole} \mp {\rm tilt}, 0, 0, 0, 0, \omega_3)`
+    (:func:`ttlib.simulation.simulate`, the vector form, regular at the pole).
+
+    Returns
+    -------
+    ttlib.simulation.Trajectory
+    """
+    from .simulation import simulate
+    pole = _pole(pole)
+    tilt = float(tilt)
+    if not (np.isfinite(tilt) and 0.0 < tilt < np.pi / 2):
+        raise ValueError(f"tilt must lie in (0, pi/2), got {tilt!r}")
+    theta0 = tilt if pole == 1 else np.pi - tilt
+    return simulate(top, np.array([theta0, 0.0, 0.0, 0.0, 0.0, float(omega3)]), t_eval)
