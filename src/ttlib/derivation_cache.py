@@ -12,8 +12,9 @@ file whose fingerprint differs from the current one is *stale*: the result is
 derived afresh (and the file rewritten when the directory is writable), so an
 edit of the derivation can never be answered by an old result.
 
-Values that can be stored: sympy objects (expressions, matrices), and tuples,
-lists and ``str``-keyed dicts of them (nested).
+Values that can be stored: sympy objects (expressions, matrices) whose
+``srepr`` evaluates back to them (checked when storing), and tuples, lists
+and ``str``-keyed dicts of them (nested).
 """
 from __future__ import annotations
 
@@ -62,9 +63,9 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
 def encode(value: Any) -> Any:
     """A JSON-serialisable form of ``value`` (sympy objects as ``srepr`` text)."""
     if isinstance(value, sp.MatrixBase):
-        return {"matrix": sp.srepr(sp.ImmutableMatrix(value))}
+        return {"matrix": _srepr(sp.ImmutableMatrix(value))}
     if isinstance(value, sp.Basic):
-        return {"expr": sp.srepr(value)}
+        return {"expr": _srepr(value)}
     if isinstance(value, dict):
         if not all(isinstance(k, str) for k in value):
             raise ValueError("value: dict keys must be str")
@@ -72,6 +73,19 @@ def encode(value: Any) -> Any:
     if isinstance(value, (tuple, list)):
         return {"tuple" if isinstance(value, tuple) else "list": [encode(v) for v in value]}
     raise ValueError(f"value: cannot store an object of type {type(value).__name__}")
+
+
+def _srepr(value: sp.Basic) -> str:
+    """``srepr`` text, verified to evaluate back to ``value``.
+
+    (``srepr`` drops e.g. the assumptions of undefined functions,
+    ``Function("f", real=True)``; such values are refused.)
+    """
+    text = sp.srepr(value)
+    if eval(text, dict(_NAMESPACE)) != value:  # noqa: S307
+        raise ValueError("value: its srepr does not evaluate back to it "
+                         "(assumptions of an undefined function?)")
+    return text
 
 
 def decode(data: Any) -> Any:

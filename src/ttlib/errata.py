@@ -51,7 +51,7 @@ PAPER_EQUATION_LABELS = frozenset({
 
 @dataclass(frozen=True)
 class Erratum:
-    """One displayed formula or computable claim of the paper and its check.
+    r"""One displayed formula or computable claim of the paper and its check.
 
     Attributes
     ----------
@@ -335,6 +335,16 @@ def _chk_vertical_constraint():
                 dot(c.zhat, c.F - c.m * c.g * c.zhat + c.m * oxad))
     return compare(lambda c: (0, 0, 0), printed,
                    detail="each member (with F = F_R, F_f = 0 when rolling) vanishes on Kane's motions")
+
+
+def _chk_contact_velocity():
+    def printed(c):
+        vA = c.vC + cross(c.omega, c.a)
+        return (dot(c.zhat, c.vC + c.a_dot), dot(c.zhat, c.vC + cross(c.omega, c.a)), dot(c.zhat, vA),
+                dot(c.zhat, cross(c.omega, c.a)))
+    return compare(lambda c: (0, 0, 0, dot(c.zhat, c.a_dot)), printed,
+                   detail="each member vanishes on Kane's motions, and zhat.da/dt = zhat.(omega x a) holds "
+                          "(da/dt itself is R alpha omega x e3, not omega x a)")
 
 
 def _chk_normal_force():
@@ -789,6 +799,17 @@ def _chk_list_b_V():
                    detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
 
 
+def _chk_list_b_motions():
+    return compare(lambda c: _lam(c), lambda c: c.I1 * c.phd * c.s**2, states=_states_D0(),
+                   detail="with D = 0 (omega3 = 0, as d > 0) Jellett's integral is I1 phi_dot sin^2(theta): "
+                          "lambda = 0 forces phi_dot = 0 or sin(theta) = 0")
+
+
+def _chk_list_d_phidot():
+    return compare(lambda c: c.phd, lambda c: _lam(c) / (c.I1 * c.s**2), states=_states_D0(),
+                   detail="phi_dot of states with omega3 = 0 against lambda/(I1 sin^2 theta)")
+
+
 def _V_c(c, z, D, power):
     d = _dfun(c, z)
     return D**2 / (2 * c.I3 * d) * (
@@ -1014,6 +1035,10 @@ ERRATA: tuple[Erratum, ...] = (
             r"0 = \hat z[\ddot{\boldsymbol s} + \tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)] = \hat z[\boldsymbol F_R + \boldsymbol F_f - mg\hat z + m\tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)] = \hat z[\boldsymbol F_R - mg\hat z + m\tfrac{d}{dt}(\boldsymbol\omega\times\boldsymbol a)]",
             None, "correct", EXACT, _chk_vertical_constraint,
             note="The second member is m times the first (a factor m is missing); both vanish, so the chain holds."),
+    Erratum("sec2-contact-velocity", S2, "inline", "first derivative of the contact condition",
+            "the contact velocity is horizontal",
+            r"0 = \hat z[\dot{\boldsymbol s} + \dot{\boldsymbol a}] = \hat z[\dot{\boldsymbol s} + \boldsymbol\omega\times\boldsymbol a] = \hat z\boldsymbol v_A",
+            None, "correct", EXACT, _chk_contact_velocity),
     Erratum("sec2-normal-force", S2, "inline", "after the contact condition", "vertical reaction",
             r"\hat z\boldsymbol F_R = mg - m\hat z(\boldsymbol\omega\times\boldsymbol a)\dot{}",
             None, "correct", EXACT, _chk_normal_force),
@@ -1160,6 +1185,9 @@ ERRATA: tuple[Erratum, ...] = (
             r"g(\cos\theta) = \tfrac12[I_1 + (\alpha-\cos\theta)^2 + 1 - \cos^2\theta]",
             r"g(\cos\theta) = \tfrac12[I_1 + mR^2((\alpha-\cos\theta)^2 + 1 - \cos^2\theta)]",
             "wrong", EXACT, _chk_list_b_g),
+    Erratum("list-b-motions", S4, "list b)", "planar pendulum", "D = lambda = 0 motions",
+            r"D = 0,\ \lambda = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3 = 0\ \Rightarrow\ \omega_3 = \dot\varphi = 0\ \text{or}\ \omega_3 = 0,\ \theta = 0,\pi",
+            None, "claim holds", EXACT, _chk_list_b_motions),
     Erratum("list-b-v", S4, "list b)", "planar pendulum", "potential at D = lambda = 0",
             r"V(z, 0, 0) = mgR(1-\alpha\cos\theta)", None, "correct", EXACT, _chk_list_b_V),
     Erratum("list-c-v", S4, "list c)", "lambda = 0", "potential at lambda = 0",
@@ -1182,6 +1210,8 @@ ERRATA: tuple[Erratum, ...] = (
     Erratum("list-d-d", S4, "list d)", "spherical pendulum", "Routh's integral in case d)",
             r"D = \omega_3\sqrt{d(\theta)} = 0", r"D = I_3\omega_3\sqrt{d(\theta)} = 0",
             "wrong", EXACT, _chk_list_d_D, note="Harmless: the conclusion omega3 = 0 is the same."),
+    Erratum("list-d-phidot", S4, "list d)", "spherical pendulum", "phi_dot at D = 0",
+            r"\dot\varphi = \frac{\lambda}{I_1\sin^2\theta}", None, "correct", EXACT, _chk_list_d_phidot),
     Erratum("list-d-v", S4, "list d)", "spherical pendulum", "potential at D = 0",
             r"V(z,0,\lambda) = \frac{\lambda^2}{2I_1(1-z^2)\theta}(mR^2(\alpha-z)^2 + I_1) + mgR(1-\alpha z)",
             r"V(z,0,\lambda) = \frac{\lambda^2}{2I_1^2(1-z^2)}(mR^2(\alpha-z)^2 + I_1) + mgR(1-\alpha z)",
