@@ -65,7 +65,9 @@ class Evidence:
         def r(x):
             if x is None:
                 return "n/a"
-            return "0 (exact)" if x == 0 else f"{x:.3g}"
+            if x == 0:
+                return "0 (exact)"
+            return f"below {TOL:.0e}" if x <= TOL else f"{x:.3g}"
         s = f"printed agrees: {self.printed_ok} (residual {r(self.printed_residual)})"
         if self.corrected_ok is not None:
             s += f"; corrected agrees: {self.corrected_ok} (residual {r(self.corrected_residual)})"
