@@ -980,6 +980,24 @@ def _chk_list_f_hzero():
     return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1")
 
 
+def _chk_list_f_cusps():
+    """At a latitude with phi_dot = 0 = theta_dot (lambda = -h(z_c) D), is V increasing in theta?"""
+    signs = []
+    for c in contexts():
+        for zc in (c.z, -c.z / 2 + sp.Rational(1, 5)):
+            D = _D(c)
+            lam = -(c.alpha - zc) / sp.sqrt(_dfun(c, zc)) * D
+            dVdz = sp.diff(_V_sepeq(c, _z, D, lam), _z).subs(_z, zc)
+            signs.append(sp.sign(sp.N(dVdz, 50)))
+    # dV/dtheta = -sin(theta) dV/dz > 0: the motion lies at theta <= theta_c, so theta_c = theta_2
+    at_theta1 = sum(bool(s > 0) for s in signs)
+    at_theta2 = sum(bool(s < 0) for s in signs)
+    return claim(at_theta1 == len(signs), at_theta2 == len(signs), len(signs),
+                 f"dV/dtheta at the latitude theta_c where phi_dot = 0 (50 digits): positive in {at_theta2} of "
+                 f"{len(signs)} cases, so E = V(theta_c) is reached from below at the larger turning angle: "
+                 "the cusps lie on theta_2")
+
+
 def _chk_list_f_iii():
     ok_sym = True
     for c in contexts():
@@ -1232,6 +1250,13 @@ ERRATA: tuple[Erratum, ...] = (
     Erratum("list-f-hzero", S4, "list f)", "general nutation", "h' has no zero in (-1, 1)",
             r"\frac{dh}{dz} = 0\Rightarrow z = \frac1\alpha + \frac{1}{\alpha\beta} > 1",
             None, "claim holds", POLY, _chk_list_f_hzero),
+    Erratum("list-f-ii-cusps", S4, "list f) (ii)", "cusps", "the latitude of the cusps",
+            r"\frac{\lambda}{D} + \frac{\alpha-\cos\theta}{\sqrt{d(\theta)}} = 0\ \text{for}\ \theta = \theta_1\ \text{(cusps at}\ \theta_1)",
+            r"\frac{\lambda}{D} + \frac{\alpha-\cos\theta}{\sqrt{d(\theta)}} = 0\ \text{for}\ \theta = \theta_2\ \text{(cusps at}\ \theta_2)",
+            "claim fails", EXACT_SQRT, _chk_list_f_cusps,
+            note="theta_1 <= theta_2. Unlike the standing Lagrange top, whose cusps lie on the upper circle, the "
+                 "rolling top's lie on the lower circle theta_2, where its centre of mass is highest. Checked at "
+                 "the sampled states (not proved for all parameters); ttlib.atlas.cusp_surface agrees."),
     Erratum("list-f-iii-sign", S4, "list f) (iii)", "loops", "sign of phi_dot at the turning latitudes",
             r"\dot\varphi > 0\ \text{at}\ \theta_2,\ \dot\varphi < 0\ \text{at}\ \theta_1",
             r"\operatorname{sign}(D)\,\dot\varphi > 0\ \text{at}\ \theta_2,\ \operatorname{sign}(D)\,\dot\varphi < 0\ \text{at}\ \theta_1",
