@@ -154,3 +154,19 @@ def test_errors():
         St.precession_jacobian(TOP, np.pi, 1.0, 1.0)
     with pytest.raises(ValueError, match=r"tilt must lie in \(0, pi/2\)"):
         St.perturbed_vertical_spin(TOP, 30.0, [0, 1], tilt=0.0)
+
+
+def test_tumbling_integrals_vectorised():
+    """tumbling_integrals equals the integrals of tumbling_state, for both signs; NaN where no tumbling exists."""
+    th = np.array([0.3, 1.1, 2.7])
+    for sign in (1, -1):
+        D, lam, E = St.tumbling_integrals(TOP, th, sign)
+        for k, t in enumerate(th):
+            y = St.tumbling_state(TOP, t) * np.array([1, 1, 1, 1, sign, sign])
+            assert np.allclose([D[k], lam[k], E[k]], integrals(TOP, t, 0.0, y[4], y[5]), rtol=1e-13)
+    top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.1, beta=2.5, gamma=1.5)
+    assert np.isnan(St.tumbling_integrals(top, 2.5)[0])
+    with pytest.raises(ValueError, match="sign must be"):
+        St.tumbling_integrals(TOP, 1.0, 0)
+    with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
+        St.tumbling_integrals(TOP, [1.0, 3.5])

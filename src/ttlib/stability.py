@@ -56,7 +56,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "vertical_spin_energy_criterion",
            "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
            "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_phi_dot", "tumbling_state",
-           "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin"]
+           "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin", "tumbling_integrals"]
 
 
 def _pole(pole: int) -> int:
@@ -194,8 +194,11 @@ def _KJ(top: "TippeTop", pole: int) -> tuple[float, float]:
     return top.I1 + mR2 * (top.alpha - pole) ** 2, top.I3 + mR2 * (1.0 - pole * top.alpha)
 
 
-def vertical_spin_coefficients(top: "TippeTop", omega3: float, pole: int = -1) -> tuple[float, float]:
-    r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` [1/s², 1/s⁴] (closed form of the module docstring)."""
+def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int = -1):
+    r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` [1/s², 1/s⁴] (closed form of the module docstring).
+
+    Vectorised over ``omega3`` [rad/s].
+    """
     pole = _pole(pole)
     K, J = _KJ(top, pole)
     G = top.mgR * top.alpha
@@ -238,15 +241,22 @@ def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int = -1, h: fl
     return J
 
 
-def vertical_spin_eigenvalues(top: "TippeTop", omega3: float, pole: int = -1) -> NDArray:
+def vertical_spin_eigenvalues(top: "TippeTop", omega3, pole: int = -1) -> NDArray:
     r"""The four eigenvalues [1/s] of the linearised vertical spin, from the closed-form :math:`s^4 + ps^2 + q`.
 
-    Sorted by real part, then imaginary part.  Stable spins have all real parts 0.
+    Vectorised over ``omega3``: returns shape ``omega3.shape + (4,)``,
+    :math:`s = \pm\sqrt{(-p \pm\sqrt{p^2 - 4q})/2}` (complex square roots), each row sorted by
+    real part, then imaginary part.  Stable spins have all real parts 0.
     """
-    p, q = vertical_spin_coefficients(top, float(omega3), pole)
-    s2 = np.roots([1.0, p, q]).astype(complex)
-    s = np.concatenate([np.sqrt(s2), -np.sqrt(s2)])
-    return s[np.lexsort((s.imag, s.real))]
+    w = np.asarray(omega3, dtype=float)
+    if not np.all(np.isfinite(w)):
+        raise ValueError("omega3 must be finite")
+    p, q = vertical_spin_coefficients(top, w, pole)
+    root = np.sqrt(np.asarray(p * p - 4 * q, dtype=complex))
+    s2 = np.stack([(-p + root) / 2, (-p - root) / 2], axis=-1)
+    s = np.concatenate([np.sqrt(s2), -np.sqrt(s2)], axis=-1).reshape(-1, 4)
+    idx = np.lexsort((s.imag.T, s.real.T), axis=0).T          # per row: by real part, then imaginary part
+    return np.take_along_axis(s, idx, axis=1).reshape(w.shape + (4,))
 
 
 def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int = -1) -> bool:
@@ -349,3 +359,29 @@ def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int = 
         raise ValueError(f"tilt must lie in (0, pi/2), got {tilt!r}")
     theta0 = tilt if pole == 1 else np.pi - tilt
     return simulate(top, np.array([theta0, 0.0, 0.0, 0.0, 0.0, float(omega3)]), t_eval)
+
+
+def tumbling_integrals(top: "TippeTop", theta0, sign: int = 1):
+    r"""(D, λ, E) of the tumbling motions at the inclinations ``theta0`` [rad] (vectorised).
+
+    ``sign=+1`` for φ̇ > 0 (:func:`tumbling_phi_dot`), ``-1`` for the mirror image.
+    Inclinations without a tumbling motion give NaN.
+
+    Returns
+    -------
+    D, lam : ndarray
+        [kg m²/s]
+    E : ndarray
+        [J]
+    """
+    from .integrals import integrals
+    if sign not in (1, -1):
+        raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    th = np.asarray(theta0, dtype=float)
+    if np.any(~np.isfinite(th) | (th <= 0) | (th >= np.pi)):
+        raise ValueError("theta0 must lie strictly between 0 and pi")
+    c = np.cos(th)
+    den = top.I1 * c + top.I3 * (top.alpha - c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        phd = sign * np.sqrt(np.where(den > 0, top.mgR * top.alpha / den, np.nan))
+    return integrals(top, th, 0.0, phd, -phd * (top.alpha - c))
