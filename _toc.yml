@@ -10,6 +10,7 @@ parts:
       - file: book/03_integrals
       - file: book/04_separation
       - file: book/05_lagrange_top
+      - file: book/06_atlas
   - caption: Back matter
     chapters:
       - file: book/references

@@ -40,7 +40,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["ATLAS_GRID", "V_theta_complex", "dV_dtheta", "minimal_surface", "local_minima",
            "Classification", "classify", "KINDS", "pole_curvature", "pole_threshold",
            "VerticalRotations", "vertical_rotations", "h_ratio", "CuspSurface", "cusp_surface",
-           "Curve", "special_curves"]
+           "Curve", "special_curves", "MAP_CODES", "kind_map", "well_count",
+           "PRECESSION_NODES", "net_precession", "dV_dz", "d2V_dz2"]
 
 
 def _atlas_grid() -> NDArray:
@@ -53,33 +54,15 @@ def _atlas_grid() -> NDArray:
 ATLAS_GRID: NDArray = _atlas_grid()
 
 
-def _n_form(top: "TippeTop", z, s2):
-    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
-
-    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
-    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
-    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
-    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
-    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
-    Works for complex z, s2 (complex-step derivatives).
-    """
-    A = top.alpha - z
-    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
-    mR2 = top.m * top.R**2
-    p = 1.0 / (top.I3 * np.sqrt(d))
-    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
-            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
-
-
 #: grid columns evaluated in the expanded quadratic form (fast matrix product); the
-#: others, within 0.05 rad of a pole, in the N form of :func:`_n_form` (accurate there)
+#: others, within 0.05 rad of a pole, in the N form of :func:`ttlib.separation._n_form` (accurate there)
 _MID = (ATLAS_GRID >= 0.05) & (ATLAS_GRID <= np.pi - 0.05)
 
 
 @lru_cache(maxsize=32)
 def _grid_coefficients(top: "TippeTop"):
     mid = S._coefficients(top, np.cos(ATLAS_GRID[_MID]), np.sin(ATLAS_GRID[_MID]) ** 2)
-    near = _n_form(top, np.cos(ATLAS_GRID[~_MID]), np.sin(ATLAS_GRID[~_MID]) ** 2)
+    near = S._n_form(top, np.cos(ATLAS_GRID[~_MID]), np.sin(ATLAS_GRID[~_MID]) ** 2)
     return mid, near
 
 
@@ -98,7 +81,7 @@ def _V_grid(top: "TippeTop", D: NDArray, lam: NDArray) -> NDArray:
 def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     """V(cos θ, D, λ) for complex θ (the same formula, analytically continued), for complex-step derivatives."""
     theta = np.asarray(theta, dtype=complex)
-    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
+    U, k1, k2, k3, q = S._n_form(top, np.cos(theta), np.sin(theta) ** 2)
     N = lam + q * D
     return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
 
@@ -197,7 +180,7 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
             best_th[rows] = np.where(take, th, best_th[rows])
         for pole_theta in (0.0, np.pi):
             Vp = S.V_theta(top, np.full(Dl.size, pole_theta), Dl, ll)
-            take = Vp < best_E
+            take = Vp <= best_E          # a tie (a well flat to rounding at the pole) goes to the pole
             best_E = np.where(take, Vp, best_E)
             best_th = np.where(take, pole_theta, best_th)
         E_out[sl] = best_E
@@ -248,7 +231,53 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
     return merged
 
 
-KINDS = ("vertical rotation", "precession", "waves", "cusps", "loops", "planar")
+KINDS = ("vertical rotation", "precession", "waves", "cusps", "loops", "planar", "through a pole")
+
+#: Gauss–Legendre order of :func:`net_precession` (converged to ~1e-12 relative; more nodes only
+#: add rounding from E − V near the turning points)
+PRECESSION_NODES = 48
+
+
+def _net_precession(top, D, lam, E, th1, th2):
+    x, w = np.polynomial.legendre.leggauss(PRECESSION_NODES)
+    u = 0.5 * np.pi * x.astype(np.longdouble)
+    D, lam, E, th1, th2 = (np.asarray(a, dtype=np.longdouble)[..., None] for a in (D, lam, E, th1, th2))
+    c, h = 0.5 * (th1 + th2), 0.5 * (th2 - th1)
+    th = c + h * np.sin(u)
+    z, s2 = np.cos(th), np.sin(th) ** 2
+    gap = E - S._V_core(top, z, s2, D, lam)
+    g = np.asarray(S.g_coeff(top, np.asarray(z, dtype=float)), dtype=np.longdouble)
+    phid = _phi_dot_numerator(top, th, D, lam) / (top.I1 * s2)
+    f = phid * np.sqrt(g / np.maximum(gap, np.finfo(float).tiny)) * h * np.cos(u)
+    return np.asarray(np.pi * (f * w).sum(axis=-1), dtype=float)
+
+
+def net_precession(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> NDArray:
+    r"""The advance of φ over one nutation period [rad], vectorised over triples.
+
+    :math:`\Delta\varphi = 2\int_{\theta_1}^{\theta_2}\dot\varphi\sqrt{g/(E-V)}\,d\theta` with
+    :math:`\theta = \bar\theta + \tfrac12(\theta_2-\theta_1)\sin u`, which makes the integrand
+    smooth; fixed-order Gauss–Legendre in u (:data:`PRECESSION_NODES`) with E − V in
+    ``numpy.longdouble``.  The scalar, adaptive version is
+    :func:`ttlib.separation.precession_per_period` (``scipy.integrate.quad`` at 40 digits).
+
+    Raises
+    ------
+    ValueError
+        Below the minimal surface, on it (a precession has no nutation period), or
+        for a motion through a pole (φ is undefined there).
+    """
+    D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
+    E_min, th_min = minimal_surface(top, D, lam)
+    scale = np.maximum(np.abs(E_min), top.mgR)
+    if np.any(E <= E_min + 1e-9 * scale):
+        raise ValueError("net_precession needs E above the minimal surface (a nutation), "
+                         "got a triple on or below it")
+    t1, t2 = S.turning_points(top, D, lam, E, theta0=th_min)
+    if np.any((t1 == 0.0) | (t2 == np.pi)):
+        raise ValueError("the motion passes through a pole, where phi is undefined")
+    out = _net_precession(top, D, lam, E, t1, t2)
+    return out[()] if out.ndim == 0 else out
 
 
 def _phi_dot_numerator(top, theta, D, lam):
@@ -289,11 +318,18 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
 
     * E on the minimal surface (to ``rtol`` relative): a precession, or a
       vertical rotation when the minimum sits at a pole;
+    * a band that reaches a pole (only on a vertical-rotation line, to rounding):
+      ``"through a pole"``, with ``at`` naming the pole's turning latitude.  Above
+      V(pole) the axis passes through the vertical; at E = V(pole), the energy of
+      a vertical spin that is *not* the minimum, it is the spin itself or its
+      homoclinic nutation, which approaches the pole asymptotically.  With the
+      cusp surface, these half-planes separate waves from loops;
     * above it: a nutation between θ1 and θ2 whose kind is read off the sign of
       :math:`N(\theta) = \lambda + (\alpha - \cos\theta)D/\sqrt{d}` (∝ φ̇) at the turning points:
       waves if it keeps its sign, cusps if it vanishes (to ``rtol`` of its scale)
       at one of them, loops if it changes sign.  Loops sit at the turning
-      latitude where φ̇ has the sign opposite to its mean.  With D = λ = 0,
+      latitude where φ̇ runs against the net precession per period
+      (:func:`net_precession`).  With D = λ = 0,
       φ̇ ≡ 0 and the axis swings in a vertical plane: ``"planar"``.
 
     Raises
@@ -302,7 +338,9 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
         If a triple lies below the minimal surface (no motion has it).
     """
     D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
-    E_min, th_min = minimal_surface(top, D, lam)
+    shape = D.shape
+    D, lam, E = D.ravel(), lam.ravel(), E.ravel()
+    E_min, th_min = (np.atleast_1d(x) for x in minimal_surface(top, D, lam))
     scale = np.maximum(np.abs(E_min), top.mgR)
     below = E < E_min - rtol * scale
     if np.any(below):
@@ -320,17 +358,35 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
     nut = ~on_surface
     if np.any(nut):
         t1, t2 = S.turning_points(top, D[nut], lam[nut], E[nut], theta0=th_min[nut])
+        # within rounding of a vertical-rotation line (|N(pole)| ~ eps) V rises to +inf only
+        # ~1e-8 rad from the pole, and the band "ends" there: it reaches the pole
+        nscale = np.maximum(np.abs(lam[nut]) + np.abs(D[nut]) / np.sqrt(top.gamma), 1e-300)
+        for t, pole in ((t1, 0.0), (t2, np.pi)):
+            line = np.abs(_phi_dot_numerator(top, pole, D[nut], lam[nut])) <= 1e-10 * nscale
+            t[line & (np.abs(t - pole) < 1e-6)] = pole
         th1[nut], th2[nut] = t1, t2
         N1 = _phi_dot_numerator(top, t1, D[nut], lam[nut])
         N2 = _phi_dot_numerator(top, t2, D[nut], lam[nut])
-        nscale = np.maximum(np.abs(lam[nut]) + np.abs(D[nut]) / np.sqrt(top.gamma), 1e-300)
         z1 = np.abs(N1) <= rtol * nscale
         z2 = np.abs(N2) <= rtol * nscale
         k = np.where(z1 | z2, "cusps", np.where(N1 * N2 > 0, "waves", "loops")).astype(object)
         where = np.where(z1, "theta1", np.where(z2, "theta2", "")).astype(object)
-        # loops sit where phi_dot is opposite to its dominant sign: the smaller |N|
-        loop_at = np.where(np.abs(N1) < np.abs(N2), "theta1", "theta2").astype(object)
+        # loops sit on the turning circle where phi_dot runs against the net precession
+        loop_at = np.full(k.shape, "", dtype=object)
+        lp = np.flatnonzero((k == "loops") & (t1 > 0.0) & (t2 < np.pi))
+        if lp.size:
+            idx = np.flatnonzero(nut)[lp]
+            dphi = _net_precession(top, D[idx], lam[idx], E[idx], t1[lp], t2[lp])
+            # (dphi = 0 exactly, a figure-eight, is not met in practice: the smaller |N| decides then)
+            against1 = np.where(dphi != 0, N1[lp] * dphi < 0, np.abs(N1[lp]) < np.abs(N2[lp]))
+            loop_at[lp] = np.where(against1, "theta1", "theta2")
         where = np.where(k == "loops", loop_at, where)
+        # a band that reaches a pole with E above V(pole) (only on a vertical-rotation line):
+        # the axis passes through the vertical with theta_dot != 0 - no turning circle there
+        through1, through2 = t1 == 0.0, t2 == np.pi
+        through = through1 | through2
+        k = np.where(through, "through a pole", k).astype(object)
+        where = np.where(through, np.where(through1, "theta1", "theta2"), where).astype(object)
         planar = (D[nut] == 0) & (lam[nut] == 0)       # phi_dot = 0 throughout: a swing in a plane
         k = np.where(planar, "planar", k).astype(object)
         where = np.where(planar, "", where).astype(object)
@@ -338,7 +394,11 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
         at[nut] = where
     family = np.where((D == 0) & (lam == 0), "D = lambda = 0",
                       np.where(D == 0, "D = 0", np.where(lam == 0, "lambda = 0", "generic"))).astype(object)
-    return Classification(kind=kind, family=family, at=at, theta1=th1, theta2=th2)
+
+    def shaped(x):                       # 0-d arrays for scalar input, as numpy does
+        return x.reshape(shape)
+    return Classification(kind=shaped(kind), family=shaped(family), at=shaped(at),
+                          theta1=shaped(th1), theta2=shaped(th2))
 
 
 # ----------------------------------------------------------------------------- the vertical rotations
@@ -554,18 +614,104 @@ def special_curves(top: "TippeTop", D_max: float, lam_max: float, n: int = 201) 
     for pole, name in ((1, "theta = 0"), (-1, "theta = pi")):
         r = S.vertical_ratio(top, pole)
         lim = min(lam_max, D_max / abs(r)) if np.isfinite(r) else 0.0
-        vr = vertical_rotations(top, pole, np.linspace(-lim, lim, int(n)))
+        vr = vertical_rotations(top, pole, lim * (np.arange(int(n)) - (int(n) - 1) / 2) / ((int(n) - 1) / 2))
         th = np.full(vr.lam.shape, 0.0 if pole == 1 else np.pi)
         on = vr.on_surface
         out[name] = Curve(name, vr.D[on], vr.lam[on], vr.E[on], th[on])
         if pole == -1:
             out[name + ", above"] = Curve(name + ", above", vr.D[~on], vr.lam[~on], vr.E[~on], th[~on])
-    lam = np.linspace(-lam_max, lam_max, int(n))
+    # symmetric samples with an exact 0 in the middle for odd n
+    unit = (np.arange(int(n)) - (int(n) - 1) / 2) / ((int(n) - 1) / 2)
+    lam = lam_max * unit
     E, th = minimal_surface(top, np.zeros_like(lam), lam)
     out["D = 0"] = Curve("D = 0", np.zeros_like(lam), lam, E, th)
-    D = np.linspace(-D_max, D_max, int(n))
+    D = D_max * unit
     E, th = minimal_surface(top, D, np.zeros_like(D))
     out["lambda = 0"] = Curve("lambda = 0", D, np.zeros_like(D), E, th)
     E0, th0 = minimal_surface(top, 0.0, 0.0)
     out["D = lambda = 0"] = Curve("D = lambda = 0", np.zeros(1), np.zeros(1), np.atleast_1d(E0), np.atleast_1d(th0))
     return out
+
+
+# ----------------------------------------------------------------------------- maps
+#: integer codes of :func:`kind_map`
+MAP_CODES: dict[int, str] = {0: "no motion (below the minimal surface)", 1: "precession",
+                             2: "waves", 3: "cusps", 4: "loops at theta1", 5: "loops at theta2",
+                             6: "vertical rotation", 7: "planar", 8: "through a pole"}
+
+
+def kind_map(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> NDArray:
+    """The kind of motion as an integer code (:data:`MAP_CODES`), vectorised; 0 below the surface.
+
+    Unlike :func:`classify`, triples below the minimal surface are not an error
+    here but code 0, so that a whole (D, λ) plane at fixed E can be mapped.
+    """
+    D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
+    E_min, _ = minimal_surface(top, D, lam)
+    scale = np.maximum(np.abs(E_min), top.mgR)
+    ok = E >= E_min - 1e-9 * scale
+    codes = np.zeros(D.shape, dtype=int)
+    if np.any(ok):
+        c = classify(top, D[ok], lam[ok], np.maximum(E[ok], E_min[ok]))
+        k = np.asarray(c.kind, dtype=object)
+        at = np.asarray(c.at, dtype=object)
+        out = np.select([k == "precession", k == "waves", k == "cusps", (k == "loops") & (at == "theta1"),
+                         (k == "loops") & (at == "theta2"), k == "vertical rotation", k == "planar",
+                         k == "through a pole"],
+                        [1, 2, 3, 4, 5, 6, 7, 8], default=0)
+        codes[ok] = out
+    return codes
+
+
+def well_count(top: "TippeTop", D: ArrayLike, lam: ArrayLike, n: int = 2000) -> NDArray:
+    r"""Number of interior local minima of V(cos θ, D, λ) over θ, vectorised over (D, λ).
+
+    Counted as sign changes − → + of the exact (complex-step) dV/dθ on a grid of
+    about ``n`` points in (0, π), geometric towards the poles down to 1e-7 rad.
+    A minimum *at* a pole (on a vertical-rotation line) is not counted.
+    """
+    D, lam = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam))
+    if int(n) < 100:
+        raise ValueError(f"n must be at least 100, got {n!r}")
+    near = np.geomspace(1e-7, 1e-2, int(n) // 10)
+    th = np.unique(np.concatenate([near, np.linspace(1e-2, np.pi - 1e-2, int(n) - 2 * (int(n) // 10)),
+                                   np.pi - near]))
+    Df, lf = D.ravel(), lam.ravel()
+    out = np.empty(Df.size, dtype=int)
+    for start in range(0, Df.size, 2000):
+        sl = slice(start, start + 2000)
+        dV = dV_dtheta(top, th[None, :], Df[sl, None], lf[sl, None])
+        out[sl] = ((dV[:, :-1] < 0) & (dV[:, 1:] > 0)).sum(axis=1)
+    return out.reshape(D.shape)
+
+
+# ----------------------------------------------------------------------------- convexity in z
+def _V_z_complex(top, z, D, lam):
+    U, k1, k2, k3, q = S._n_form(top, z, (1.0 - z) * (1.0 + z))
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
+def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
+    z = S._check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("dV_dz is defined for |z| < 1 only")
+    h = 1e-30
+    return np.imag(_V_z_complex(top, z + 1j * h, D, lam)) / h
+
+
+def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial^2 V/\partial z^2` [J], vectorised, for −1 < z < 1: the paper's convexity quantity.
+
+    Central differences of the exact (complex-step) :func:`dV_dz` with one
+    Richardson step (relative error ~1e-9 away from the poles).
+    """
+    z = S._check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("d2V_dz2 is defined for |z| < 1 only")
+    h = 1e-3 * (1.0 - np.abs(z))
+
+    def c(hh):
+        return (dV_dz(top, z + hh, D, lam) - dV_dz(top, z - hh, D, lam)) / (2 * hh)
+    return (4 * c(h / 2) - c(h)) / 3
