@@ -276,7 +276,7 @@ ERRATA: tuple[Erratum, ...] = (
     Erratum("prop2-d", S3, "Proposition 2, D", "vector and coordinate form", "Routh's integral in vector form",
             r"D = (\boldsymbol\omega\hat 3)[I_1I_3 + mR^2I_3(\alpha - \hat z\hat 3)^2 + mR^2I_1(1 - (\hat z\hat 3)^2)]^{1/2} = \omega_3[\dots]^{1/2}",
             None, "correct", EXACT, _chk_prop2_D),
-    Erratum("prop2-lambda", S3, "Proposition 2, lambda", "vector form", "Jellett's integral in vector form",
+    Erratum("prop2-lambda", S3, "Proposition 2, lambda", "vector form", "Jellett's integral in Proposition 2",
             r"\lambda = -\boldsymbol L\boldsymbol a = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
             r"\lambda = -\boldsymbol L\cdot\boldsymbol a/R = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3",
             "wrong", EXACT, _chk_intro_jellett),
