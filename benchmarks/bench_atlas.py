@@ -6,6 +6,7 @@ Run: .venv/bin/python benchmarks/bench_atlas.py   (writes benchmarks/results_atl
 2. The same minima by a loop of scipy.optimize.minimize_scalar (bounded, xatol=1e-12) over a
    random subset of grid points, timed in the same run and extrapolated per point.
 3. Accuracy: relative error of E_min against a 30-digit mpmath minimisation at sample points.
+4. classify on 10^4 random triples in one call, against scalar calls.
 """
 from __future__ import annotations
 
@@ -60,6 +61,19 @@ def main() -> None:
         ref = _reference_minimum(top, D.flat[i], lam.flat[i])
         errs.append(abs(E.flat[i] - ref) / abs(ref))
 
+    # 4. classify, vectorised over triples, against a loop of scalar calls
+    y = np.stack([rng.uniform(0.1, 3.0, 10_000), rng.uniform(-22, 22, 10_000),
+                  rng.uniform(-22, 22, 10_000), rng.uniform(-100, 100, 10_000)])
+    Dc, lc, Ec = top.integrals(y[0], y[1], y[2], y[3])
+    t0 = time.perf_counter()
+    cls = A.classify(top, Dc, lc, Ec)
+    t_classify = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for i in range(200):
+        A.classify(top, Dc[i], lc[i], Ec[i])
+    t_classify_loop = (time.perf_counter() - t0) / 200
+    kinds = {k: int(np.sum(cls.kind == k)) for k in A.KINDS}
+
     out = {
         "machine": {"platform": platform.platform(), "nproc": os.cpu_count(), "python": platform.python_version(),
                     "numpy": np.__version__, "scipy": scipy.__version__, "mpmath": mpmath.__version__,
@@ -74,6 +88,9 @@ def main() -> None:
         "minimize_scalar_minus_surface_relative": {"min": float(loop_rel.min()), "max": float(loop_rel.max())},
         "max_relative_error_vs_30_digit_reference": float(max(errs)),
         "reference_points": int(len(errs)),
+        "classify_10000_triples_seconds": t_classify,
+        "classify_scalar_call_seconds": t_classify_loop,
+        "classify_kinds": kinds,
     }
     print(f"minimal surface 512x512: {t_surface:.3f} s (median of 3)")
     print(f"minimize_scalar loop: {t_loop_per_point * 1e3:.3f} ms per point -> {t_loop_full:.1f} s for 512x512")
@@ -81,6 +98,8 @@ def main() -> None:
     print(f"minimize_scalar E - surface E (relative): {loop_rel.min():.2e} .. {loop_rel.max():.2e}"
           " (positive: minimize_scalar found a higher point, e.g. a local minimum)")
     print(f"max relative error against the 30-digit reference ({len(errs)} points): {max(errs):.2e}")
+    print(f"classify: 10^4 triples in {t_classify:.2f} s ({t_classify / 1e4 * 1e6:.0f} us per triple); "
+          f"one scalar call {t_classify_loop * 1e3:.1f} ms; kinds {kinds}")
     Path(__file__).with_name("results_atlas.json").write_text(json.dumps(out, indent=2) + "\n")
 
 

@@ -138,13 +138,6 @@ def test_cusp_surface_outside_the_sector_and_on_the_axes():
 
 
 # ------------------------------------------------------------------ one well everywhere
-def _count_minima(top, D, lam):
-    near = np.geomspace(1e-7, 1e-2, 200)
-    th = np.unique(np.concatenate([near, np.linspace(1e-2, np.pi - 1e-2, 1500), np.pi - near]))
-    dV = A.dV_dtheta(top, th[None, :], np.asarray(D)[:, None], np.asarray(lam)[:, None])
-    return ((dV[:, :-1] < 0) & (dV[:, 1:] > 0)).sum(axis=1)
-
-
 @settings(max_examples=10)
 @given(tops())
 def test_V_has_a_single_well(top):
@@ -157,7 +150,7 @@ def test_V_has_a_single_well(top):
     lam = s * np.sin(a)
     D = np.concatenate([s * np.cos(a), r * lam * (1 + rng.choice([-1, 1], 300) * 10 ** rng.uniform(-8, -1, 300))])
     lam = np.concatenate([lam, lam])
-    n = _count_minima(top, D, lam)
+    n = A.well_count(top, D, lam)
     # a minimum at the pole itself (on a ratio line) would show no interior sign change: allow 0 or 1
     assert n.max() <= 1
 
@@ -239,3 +232,112 @@ def test_letter_points_need_a_cusp_latitude():
         G.letter_points(DEFAULT_TOP, D0=0.0, lam0=1e-5)
     with pytest.raises(ValueError, match="periods must be positive"):
         G.realise(DEFAULT_TOP, *G.letter_points(DEFAULT_TOP)["a"], periods=0)
+
+
+def test_well_count_agrees_with_local_minima():
+    top = DEFAULT_TOP
+    D = np.array([5e-4, -3e-4, 1e-3, 0.0, 4e-4])
+    lam = np.array([1.4e-4, 2e-4, -5e-4, 3e-4, 0.0])
+    assert list(A.well_count(top, D, lam)) == [len(A.local_minima(top, d, l)) for d, l in zip(D, lam)]
+    with pytest.raises(ValueError, match="n must be at least 100"):
+        A.well_count(top, D, lam, n=10)
+
+
+def test_kind_map_matches_classify():
+    top = DEFAULT_TOP
+    D, lam = np.meshgrid(np.linspace(-4e-4, 4e-4, 9), np.linspace(-2e-4, 2e-4, 7))
+    E = 0.006
+    codes = A.kind_map(top, D, lam, E)
+    E_min, _ = A.minimal_surface(top, D, lam)
+    assert np.array_equal(codes == 0, E < E_min)
+    ok = E >= E_min
+    c = A.classify(top, D[ok], lam[ok], E)
+    names = np.array([A.MAP_CODES[k] for k in codes[ok]], dtype=object)
+    expect = np.where(c.kind == "loops", "loops at " + c.at.astype(str), c.kind).astype(object)
+    assert np.array_equal(names, expect)
+    assert {2, 5} <= set(codes[ok].ravel())        # this plane has waves and loops
+
+
+def test_net_precession_against_adaptive_quadrature():
+    top = DEFAULT_TOP
+    pts = [(-9.4e-5, 2.24e-5, 0.00563), (1.5e-4, 5e-5, 0.006), (1.2e-4, 5.5e-5, 0.006), (5e-4, 1e-4, 0.0406)]
+    D, lam, E = (np.array(x) for x in zip(*pts))
+    got = A.net_precession(top, D, lam, E)
+    ref = np.array([S.precession_per_period(top, *p)[0] for p in pts])
+    assert np.allclose(got, ref, rtol=1e-9, atol=0)
+    E_min, _ = A.minimal_surface(top, 5e-4, 1e-4)
+    with pytest.raises(ValueError, match="needs E above the minimal surface"):
+        A.net_precession(top, 5e-4, 1e-4, E_min)
+
+
+@pytest.mark.parametrize("phi_dot, theta0", [(4.0, 0.8), (-8.0, 1.5), (6.0, 2.0)])
+def test_loops_sit_where_phi_dot_runs_against_the_drift(phi_dot, theta0):
+    """Simulated: at the circle named by classify, phi_dot has the sign opposite to the net advance of phi."""
+    top = DEFAULT_TOP
+    y0 = np.array([theta0, 0.0, 0.0, 0.0, phi_dot, 30.0])
+    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    c = A.classify(top, D, lam, E)
+    assert c.kind[()] == "loops"
+    T = top.nutation_period(D, lam, E, theta0=theta0)
+    traj = top.simulate(y0, np.linspace(0, T, 2001))
+    drift = traj.phi[-1] - traj.phi[0]
+    i = np.argmin(traj.theta) if c.at[()] == "theta1" else np.argmax(traj.theta)
+    assert traj.phi_dot[i] * drift < 0
+    j = np.argmax(traj.theta) if c.at[()] == "theta1" else np.argmin(traj.theta)
+    assert traj.phi_dot[j] * drift > 0
+
+
+def test_motions_through_a_pole():
+    """On the theta = 0 line above V(0) the axis passes through the vertical: neither cusp nor loop."""
+    top = DEFAULT_TOP
+    y0 = np.array([0.0, 0.0, 0.0, 3.0, 0.0, 40.0])        # at the pole, tipping with theta_dot = 3 rad/s
+    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    c = A.classify(top, D, lam, E)
+    assert c.kind[()] == "through a pole" and c.at[()] == "theta1" and c.theta1[()] == 0.0
+    traj = top.simulate(y0, np.linspace(0, 0.5, 2001))
+    assert traj.theta.min() < 1e-3 and traj.theta.max() == pytest.approx(c.theta2[()], rel=1e-3)
+    assert A.kind_map(top, D, lam, E)[()] == 8
+    with pytest.raises(ValueError, match="passes through a pole"):
+        A.net_precession(top, D, lam, E)
+
+
+def test_d2V_dz2_against_high_precision():
+    top = DEFAULT_TOP
+    for z, D, lam in ((0.3, 3e-4, 0.0), (-0.7, 0.0, 1e-4), (0.9, 2e-4, -5e-5)):
+        with mpmath.workdps(40):
+            f = lambda zz: _V_mp(top, mpmath.acos(zz), mpmath.mpf(D), mpmath.mpf(lam))  # noqa: E731
+            ref = float(mpmath.diff(f, mpmath.mpf(z), 2))
+        assert abs(A.d2V_dz2(top, z, D, lam) - ref) <= 1e-8 * abs(ref)
+    with pytest.raises(ValueError, match=r"\|z\| < 1 only"):
+        A.d2V_dz2(top, 1.0, 1e-4, 0.0)
+
+
+@settings(max_examples=20, phases=SLOW_PHASES)
+@given(data=st.data())
+def test_classification_against_simulated_phi_dot(data):
+    """Random tops and states: the simulated phi_dot over one nutation period behaves as classified,
+    and theta stays in the classified band."""
+    top = data.draw(tops())
+    w0 = np.sqrt(top.g / top.R)
+    theta = data.draw(st.floats(0.3, 2.8))
+    y0 = np.array([theta, 0.0, 0.0, data.draw(st.floats(-1, 1)) * w0,
+                   data.draw(st.floats(-3, 3)) * w0, data.draw(st.floats(-8, 8)) * w0])
+    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    c = A.classify(top, D, lam, E)
+    kind = c.kind[()]
+    if kind in ("precession", "vertical rotation", "through a pole", "planar"):
+        return                     # measure-zero cases, tested separately
+    assert c.theta1[()] - 1e-9 <= theta <= c.theta2[()] + 1e-9
+    T = top.nutation_period(D, lam, E, theta0=theta)
+    traj = top.simulate(y0, np.linspace(0, 1.05 * T, 3001))
+    assert traj.theta.min() >= c.theta1[()] - 1e-8 and traj.theta.max() <= c.theta2[()] + 1e-8
+    pd = traj.phi_dot
+    scale = np.abs(pd).max()
+    if kind == "waves":
+        assert np.all(pd > 0) or np.all(pd < 0)
+    elif kind == "loops":
+        assert pd.min() < -1e-6 * scale and pd.max() > 1e-6 * scale
+    else:                          # cusps: phi_dot touches 0 but never changes sign
+        assert kind == "cusps"
+        assert np.all(pd >= -1e-7 * scale) or np.all(pd <= 1e-7 * scale)
+        assert np.abs(pd).min() <= 1e-6 * scale
