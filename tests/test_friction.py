@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from conftest import SLOW_PHASES, euler_states, tops
-from ttlib import DEFAULT_TOP, TippeTop
+from ttlib import DEFAULT_TOP
 from ttlib import atlas, friction as F, separation as S, special, stability
 
 TOP = DEFAULT_TOP

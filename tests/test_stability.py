@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings, strategies as st
 
-from conftest import SLOW_PHASES, tops
+from conftest import tops
 from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import atlas, special, stability as St, symbolic as Sy
 from ttlib.integrals import integrals
@@ -170,3 +170,14 @@ def test_tumbling_integrals_vectorised():
         St.tumbling_integrals(TOP, 1.0, 0)
     with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
         St.tumbling_integrals(TOP, [1.0, 3.5])
+
+
+@given(tops())
+def test_resting_top_is_stable(top):
+    """No spin at theta = 0: a double pair s^2 = -m g R alpha / (I1 + m R^2 (1 - alpha)^2), stable (no rounding flip)."""
+    assert St.vertical_spin_stable(top, 0.0, 1)
+    ev = St.vertical_spin_eigenvalues(top, 0.0, 1)
+    K = top.I1 + top.m * top.R**2 * (1 - top.alpha) ** 2
+    assert np.all(ev.real == 0)
+    assert np.allclose(np.abs(ev.imag), np.sqrt(top.mgR * top.alpha / K), rtol=1e-12)
+    assert not St.vertical_spin_stable(top, 0.0, -1)

@@ -281,12 +281,13 @@ def friction_need(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *
     u = 2 * np.pi * np.arange(n_nodes) / n_nodes
 
     def forces(uu, rows):
-        th = _theta_of_u(t1[rows, None] if uu.ndim == 2 else t1[rows],
-                         t2[rows, None] if uu.ndim == 2 else t2[rows], uu)
-        sgn = np.where(np.sin(uu) < -1e-15, -1.0, 1.0)   # at u = 0, pi: theta_dot = 0 unless a pole is passed
-        b = (lambda x: x[rows, None]) if uu.ndim == 2 else (lambda x: x[rows])
-        sgn = sgn * b(moving)            # precessions, vertical rotations: theta_dot = 0 (not rounding of E - V)
-        return th, sgn, contact_force_on_motion(top, th, b(Df), b(lf), b(Ef), sgn)
+        """theta, sign and (F_n, F_t) at the nodes uu (shape (k, n_nodes), or (k,) when refining) of rows."""
+        pick = (lambda x: x[rows, None]) if uu.ndim == 2 else (lambda x: x[rows])
+        th = _theta_of_u(pick(t1), pick(t2), uu)
+        # at u = 0, pi theta_dot = 0 (unless a pole is passed: then the sign is immaterial);
+        # precessions and vertical rotations get theta_dot = 0 exactly, not the rounding of E - V
+        sgn = np.where(np.sin(uu) < -1e-15, -1.0, 1.0) * pick(moving)
+        return th, sgn, contact_force_on_motion(top, th, pick(Df), pick(lf), pick(Ef), sgn)
 
     moving = t2 > t1
     rows = np.arange(n)

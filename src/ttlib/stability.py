@@ -251,18 +251,27 @@ def vertical_spin_eigenvalues(top: "TippeTop", omega3, pole: int = -1) -> NDArra
     w = np.asarray(omega3, dtype=float)
     if not np.all(np.isfinite(w)):
         raise ValueError("omega3 must be finite")
-    p, q = vertical_spin_coefficients(top, w, pole)
-    root = np.sqrt(np.asarray(p * p - 4 * q, dtype=complex))
+    p, _ = vertical_spin_coefficients(top, w, pole)
+    root = np.sqrt(np.asarray(_discriminant(top, w, pole), dtype=complex))
     s2 = np.stack([(-p + root) / 2, (-p - root) / 2], axis=-1)
     s = np.concatenate([np.sqrt(s2), -np.sqrt(s2)], axis=-1).reshape(-1, 4)
     idx = np.lexsort((s.imag.T, s.real.T), axis=0).T          # per row: by real part, then imaginary part
     return np.take_along_axis(s, idx, axis=1).reshape(w.shape + (4,))
 
 
+def _discriminant(top: "TippeTop", omega3, pole: int):
+    r""":math:`p^2 - 4q = J^2\omega_3^2(J^2\omega_3^2 + 4\sigma mgR\alpha K)/K^4`, in this factored form
+    (free of cancellation: at θ = 0 and ω3 = 0 it is exactly 0, a double root)."""
+    K, J = _KJ(top, pole)
+    jw2 = J**2 * np.asarray(omega3, dtype=float) ** 2
+    return jw2 * (jw2 + 4 * pole * top.mgR * top.alpha * K) / K**4
+
+
 def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int = -1) -> bool:
     r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`."""
-    p, q = vertical_spin_coefficients(top, float(omega3), pole)
-    return bool(p > 0 and p * p >= 4 * q)
+    pole = _pole(pole)
+    p, _ = vertical_spin_coefficients(top, float(omega3), pole)
+    return bool(p > 0 and _discriminant(top, float(omega3), pole) >= 0)
 
 
 # ----------------------------------------------------------------------------- tumbling
