@@ -6,7 +6,7 @@ alone, the static limit, and the closed form for steady precessions.
 """
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import assume, given, settings, strategies as st
 
 from conftest import SLOW_PHASES, euler_states, tops
 from ttlib import DEFAULT_TOP
@@ -159,3 +159,17 @@ def test_errors():
         F.contact_force_on_motion(TOP, 4.0, D, lam, E_min)
     with pytest.raises(ValueError, match="theta must lie strictly between 0 and pi"):
         F.normal_force_from_separation(TOP, 0.0, D, lam, E_min)
+
+
+@settings(max_examples=15)
+@given(tops(), st.floats(0.2, np.pi - 0.2), st.floats(0.3, 5.0), st.sampled_from([1, -1]))
+def test_precession_closed_form_random_tops(top, theta0, k, sign):
+    """A precession that is the minimum of its V: F_n = m g and mu_need from the closed form."""
+    phid = sign * k * np.sqrt(top.g / top.R)
+    w3 = special.precession_omega3(top, theta0, phid)
+    D, lam, E = top.integrals(theta0, 0.0, phid, w3)
+    E_min, th_min = atlas.minimal_surface(top, D, lam)
+    assume(abs(th_min - theta0) < 1e-6)     # not a precession on a second branch of V (off the surface)
+    fn = F.friction_need(top, D, lam, E)
+    assert fn.min_normal_force == pytest.approx(top.m * top.g, rel=1e-10)
+    assert fn.mu_need == pytest.approx(F.precession_friction_need(top, theta0, phid, w3), rel=1e-8, abs=1e-12)
