@@ -109,12 +109,12 @@ def test_precessions_and_vertical_rotations():
         # both spins are fast (the inverted one needs |omega3| > 20.5 rad/s, see test_atlas_curves)
         assert c.kind[()] == "vertical rotation"
         assert c.theta1[()] == c.theta2[()] == (0.0 if pole == 1 else np.pi)
-    # a slow inverted spin is not the minimum of V: its triple is a nutation that reaches theta = pi
+    # a slow inverted spin is not the minimum of V: its triple is also that of the homoclinic
+    # nutation that approaches theta = pi asymptotically
     y = SP.vertical_rotation(top, 10.0, -1)
     c = A.classify(top, *top.integrals(y[0], y[3], y[4], y[5]))
-    # (theta2 is the pole up to the rounding of D/lambda, which the double root at the pole
-    # amplifies to ~1e-4 rad: off the line by eps, V -> +inf again at the pole)
-    assert c.kind[()] in ("waves", "loops") and np.pi - c.theta2[()] < 1e-3 and c.theta1[()] < 3.0
+    assert c.kind[()] == "through a pole" and c.at[()] == "theta2"
+    assert c.theta2[()] == np.pi and c.theta1[()] < 3.0
 
 
 @pytest.mark.parametrize("phi_dot, expected", [(0.0, "cusps"), (-3.0, "waves"), (6.0, "loops")])

@@ -54,27 +54,39 @@ def _atlas_grid() -> NDArray:
 ATLAS_GRID: NDArray = _atlas_grid()
 
 
-#: grid columns evaluated in the expanded quadratic form (fast matrix product); the
-#: others, within 0.05 rad of a pole, in the N form of :func:`ttlib.separation._n_form` (accurate there)
-_MID = (ATLAS_GRID >= 0.05) & (ATLAS_GRID <= np.pi - 0.05)
+#: the grid columns evaluated in the expanded quadratic form (a fast matrix product) form
+#: one contiguous block; the others, within 0.05 rad of a pole, are evaluated in the
+#: N form of :func:`ttlib.separation._n_form` (accurate there)
+_MID_COLUMNS = np.flatnonzero((ATLAS_GRID >= 0.05) & (ATLAS_GRID <= np.pi - 0.05))
+_MID = slice(int(_MID_COLUMNS[0]), int(_MID_COLUMNS[-1]) + 1)
+_NEAR = np.r_[0:_MID.start, _MID.stop:ATLAS_GRID.size]
 
 
 @lru_cache(maxsize=32)
 def _grid_coefficients(top: "TippeTop"):
     mid = S._coefficients(top, np.cos(ATLAS_GRID[_MID]), np.sin(ATLAS_GRID[_MID]) ** 2)
-    near = S._n_form(top, np.cos(ATLAS_GRID[~_MID]), np.sin(ATLAS_GRID[~_MID]) ** 2)
-    return mid, near
+    near = S._n_form(top, np.cos(ATLAS_GRID[_NEAR]), np.sin(ATLAS_GRID[_NEAR]) ** 2)
+    return np.stack(mid[1:]), mid[0], near
 
 
 def _V_grid(top: "TippeTop", D: NDArray, lam: NDArray) -> NDArray:
     """V on :data:`ATLAS_GRID` for each (D, λ): shape (n, grid size)."""
-    (U, a, b, c), (Un, k1, k2, k3, q) = _grid_coefficients(top)
+    abc, U, (Un, k1, k2, k3, q) = _grid_coefficients(top)
     out = np.empty((D.size, ATLAS_GRID.size))
     # V = [lam^2, lam D, D^2] @ [a; b; c] + U away from the poles: one matrix product
-    out[:, _MID] = np.stack([lam**2, lam * D, D**2], axis=1) @ np.stack([a, b, c]) + U
-    Dc, lc = D[:, None], lam[:, None]
-    N = lc + q * Dc
-    out[:, ~_MID] = Un + 0.5 * (k1 * N**2 + k2 * Dc * N + k3 * Dc**2)
+    mid = np.stack([lam * lam, lam * D, D * D], axis=1) @ abc
+    mid += U
+    out[:, _MID] = mid
+    # near the poles V = U + (k1 N^2 + k2 D N + k3 D^2)/2 with N = lam + q D, in place
+    N = np.multiply.outer(D, q)
+    N += lam[:, None]
+    t = N * k1
+    t += np.multiply.outer(D, k2)
+    t *= N
+    t += np.multiply.outer(D * D, k3)
+    t *= 0.5
+    t += Un
+    out[:, _NEAR] = t
     return out
 
 
@@ -94,7 +106,7 @@ def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -
 
 
 def _polish(top, theta, lo, hi, D, lam, max_iterations=30):
-    """Safeguarded Newton on dV/dθ = 0 inside [lo, hi]; V'' from differences of exact V'.
+    """Safeguarded Newton on dV/dθ = 0 inside [lo, hi]; V'' from a difference of exact V'.
 
     Works on the still unconverged elements only.
     """
@@ -112,8 +124,10 @@ def _polish(top, theta, lo, hi, D, lam, max_iterations=30):
         # shrink the bracket: V rises to the right of t where g1 > 0
         hi[active] = np.where(g1 > 0, t, hi[active])
         lo[active] = np.where(g1 < 0, t, lo[active])
+        # V'' by a forward difference of the exact V' (error ~1e-6 relative: Newton still
+        # converges to rounding, one step later at most, at 2 instead of 3 evaluations per step)
         delta = 1e-6 * np.maximum(t, 1e-3)
-        g2 = (dV_dtheta(top, t + delta, Da, la) - dV_dtheta(top, t - delta, Da, la)) / (2 * delta)
+        g2 = (dV_dtheta(top, t + delta, Da, la) - g1) / delta
         new = t - g1 / np.where(g2 > 0, g2, 1.0)
         converged = (g1 == 0) | ((g2 > 0) & (np.abs(new - t) <= 8 * eps * np.maximum(t, 1.0)))
         bad = ~converged & ((g2 <= 0) | (new <= lo[active]) | (new >= hi[active]))

@@ -199,17 +199,40 @@ def _coefficients(top, z, s2):
     return top.mgR * (1.0 - top.alpha * z), 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
 
 
+def _n_form(top: "TippeTop", z, s2):
+    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
+
+    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
+    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
+    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
+    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
+    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
+    Works for complex z, s2 (complex-step derivatives).
+    """
+    A = top.alpha - z
+    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
+            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
+
+
 @lru_cache(maxsize=32)
-def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, NDArray, NDArray, NDArray]:
-    return _coefficients(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
+def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, ...]:
+    return _n_form(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
 
 
 def _V_on_grid(top, D, lam, grid):
-    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size)."""
+    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size).
+
+    In the N form (:func:`_n_form`), accurate to rounding next to the poles also on
+    the vertical-rotation lines (the expanded quadratic form is not).
+    """
     D = np.asarray(D, float)[..., None]
     lam = np.asarray(lam, float)[..., None]
-    U, a, b, c = _grid_coefficients(top)
-    inner = U + a * lam**2 + b * lam * D + c * D**2
+    U, k1, k2, k3, q = _grid_coefficients(top)
+    N = lam + q * D
+    inner = U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
     north = V(top, 1.0, D, lam)
     south = V(top, -1.0, D, lam)
     return np.concatenate([north, inner, south], axis=-1)
