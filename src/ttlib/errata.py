@@ -100,9 +100,11 @@ __all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
 
 VERDICTS = ("correct", "wrong", "claim holds", "claim fails")
 
-#: the paper's LaTeX source (override with the environment variable TTLIB_PAPER_TEX)
-PAPER_TEX = Path(os.environ.get("TTLIB_PAPER_TEX",
-                                "/work/shared/paper/glad-petersson-rauch-wojciechowski-2007.tex"))
+#: the paper's LaTeX source, kept unchanged in the repository's ``paper/`` folder
+#: (override with the environment variable TTLIB_PAPER_TEX)
+PAPER_TEX = Path(os.environ.get(
+    "TTLIB_PAPER_TEX",
+    Path(__file__).resolve().parents[2] / "paper" / "glad-petersson-rauch-wojciechowski-2007.tex"))
 
 #: the equation labels of the paper (what :func:`paper_equation_labels` finds in the source)
 PAPER_EQUATION_LABELS = frozenset({
