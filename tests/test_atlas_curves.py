@@ -341,3 +341,13 @@ def test_classification_against_simulated_phi_dot(data):
         assert kind == "cusps"
         assert np.all(pd >= -1e-7 * scale) or np.all(pd <= 1e-7 * scale)
         assert np.abs(pd).min() <= 1e-6 * scale
+
+
+@settings(max_examples=15)
+@given(tops())
+def test_pole_threshold_equals_the_closed_form_of_the_stability_analysis(top):
+    """Two independent routes to the inverted spin's threshold: the curvature of V at the pole
+    (Richardson, numerically) and the sympy closed form of ttlib.stability (linearisation)."""
+    from ttlib import stability
+    w_c = abs(A.vertical_rotations(top, -1, A.pole_threshold(top, -1)).omega3)
+    assert w_c == pytest.approx(stability.vertical_spin_threshold(top, -1), rel=1e-8)

@@ -20,6 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from numpy.typing import ArrayLike, NDArray
 
     from .atlas import Classification, CuspSurface
+    from .friction import FrictionNeed
     from .simulation import Trajectory
     from .sliding import SlidingTrajectory
 
@@ -207,6 +208,22 @@ class TippeTop:
         """The energy E_c(D, λ) that separates waves from loops; see :func:`ttlib.atlas.cusp_surface`."""
         from .atlas import cusp_surface
         return cusp_surface(self, D, lam)
+
+    def rolling_friction_need(self, D: "ArrayLike", lam: "ArrayLike", E: "ArrayLike",
+                              **kwargs) -> "FrictionNeed":
+        """Minimum normal force and smallest Coulomb coefficient of the rolling motions (D, λ, E); see :func:`ttlib.friction.friction_need`."""
+        from .friction import friction_need
+        return friction_need(self, D, lam, E, **kwargs)
+
+    def vertical_spin_threshold(self, pole: int = -1) -> float:
+        """Critical spin [rad/s] of the vertical rotation at θ = 0 (pole=+1) or π (pole=-1); see :func:`ttlib.stability.vertical_spin_threshold`."""
+        from .stability import vertical_spin_threshold
+        return vertical_spin_threshold(self, pole)
+
+    def tumbling_state(self, theta0: float) -> "NDArray":
+        """Euler state of the tumbling motion (centre of mass at rest) at θ0; see :func:`ttlib.stability.tumbling_state`."""
+        from .stability import tumbling_state
+        return tumbling_state(self, theta0)
 
     # -------------------------------------------------------------- simulation
     def simulate(self, y0: "ArrayLike", t_eval: "ArrayLike", **kwargs) -> "Trajectory":
