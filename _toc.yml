@@ -11,6 +11,8 @@ parts:
       - file: book/04_separation
       - file: book/05_lagrange_top
       - file: book/06_atlas
+      - file: book/07_rolling_feasibility
   - caption: Back matter
     chapters:
+      - file: book/appendix_errata
       - file: book/references
