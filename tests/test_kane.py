@@ -9,14 +9,11 @@ from ttlib import TippeTop
 from ttlib import kane as K
 from ttlib import symbolic as S
 from ttlib.equations import euler_rhs
+from ttlib.errata_checks import _params, _rational  # the same random exact tops as the errata checks
 from ttlib.integrals import integrals
 
 NAMES = ("theta_ddot", "phi_ddot", "omega3_dot")
 N_STATES = 24
-
-
-def _rational(rng, lo, hi, den=1000):
-    return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
 
 
 def _circle_angle(rng, min_sin=sp.Rational(1, 10), sign=1):
@@ -26,16 +23,6 @@ def _circle_angle(rng, min_sin=sp.Rational(1, 10), sign=1):
         c, s = (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
         if s >= min_sin:
             return sign * sp.acos(c)
-
-
-def _params(rng):
-    m = _rational(rng, 0.01, 0.5)
-    R = _rational(rng, 0.01, 0.1)
-    k3 = _rational(rng, 0.2, 0.7)
-    gamma = _rational(rng, 0.55, 1.6)
-    I3 = k3 * m * R**2
-    return {"m": m, "R": R, "alpha": _rational(rng, 0.05, 0.95), "I1": gamma * I3, "I3": I3,
-            "g": _rational(rng, 1, 20, den=100)}
 
 
 def _rates(rng, params):
