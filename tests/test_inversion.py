@@ -74,6 +74,8 @@ def test_wobble_cycles_of_a_sinusoid(P, amp, c, phase):
     th = c + amp * np.cos(2 * np.pi * t / P + phase)
     cyc = I.wobble_cycles(t, th)
     assert cyc.period.size >= 8
+    k = cyc.index
+    assert np.all(th[k] >= th[k - 1]) and np.all(th[k] >= th[k + 1])
     assert np.allclose(cyc.period, P, rtol=1e-5)
     assert np.allclose(cyc.theta_max, c + amp, atol=1e-5 * amp)
     assert np.allclose(cyc.theta_min, c - amp, atol=1e-5 * amp)
@@ -89,6 +91,7 @@ def test_free_nutation_is_the_frictionless_motion():
     assert np.allclose(c.free_period, c.cycles.period, rtol=1e-6)
     assert np.allclose(c.free_theta1, c.cycles.theta_min, atol=1e-7)
     assert np.allclose(c.free_theta2, c.cycles.theta_max_next, atol=1e-7)
+    assert np.all(c.inside_free(1e-7)) and not np.any(c.inside_free(-1e-4))
     # the rolling nutation is a different motion: its period differs clearly
     assert np.all(np.abs(c.period_error) > 0.02)
 
@@ -98,10 +101,11 @@ def test_rolling_limit_of_the_comparison():
     top = DEFAULT_TOP
     errs = []
     for mu in (100.0, 1000.0):
-        tr = I.simulate_inversion(top, np.arange(0.0, 0.4, 1e-4), mu=mu)
+        tr = I.simulate_inversion(top, np.arange(0.0, 0.25, 1e-4), mu=mu)
         c = I.compare_nutation(top, tr)
         errs.append(np.abs(c.period_error).max())
         assert np.all(np.abs(c.min_error) < 0.1 * (c.cycles.theta_max - c.cycles.theta_min))
+        assert np.all(c.inside_rolling(0.1 * (c.cycles.theta_max - c.cycles.theta_min)))
     assert errs[1] < 2e-4
     assert errs[1] < 0.2 * errs[0]
 

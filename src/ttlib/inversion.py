@@ -168,8 +168,12 @@ def wobble_cycles(t: ArrayLike, theta: ArrayLike) -> WobbleCycles:
     if kmax.size < 2:
         raise ValueError("theta(t) has fewer than two local maxima: no wobble cycle to measure")
     tm, ym = _parabolic(t, y, kmax)
-    # minimum between consecutive maxima: the discrete minimum, then a parabola through it
-    kmin = np.array([kmax[i] + np.argmin(y[kmax[i]:kmax[i + 1] + 1]) for i in range(kmax.size - 1)])
+    # minimum between consecutive maxima: the first discrete minimum of each segment, then a parabola
+    seg_min = np.minimum.reduceat(y, kmax)[:-1]
+    span = np.arange(kmax[0], kmax[-1])
+    seg = np.repeat(np.arange(kmax.size - 1), np.diff(kmax))
+    first = np.unique(seg[y[span] == seg_min[seg]], return_index=True)[1]
+    kmin = span[np.flatnonzero(y[span] == seg_min[seg])[first]]
     inner = (kmin > 0) & (kmin < y.size - 1)
     _, yn = _parabolic(t, y, np.clip(kmin, 1, y.size - 2))
     theta_min = np.where(inner, yn, y[kmin])
@@ -333,6 +337,16 @@ class NutationComparison:
     def free_period_error(self) -> NDArray:
         """Relative difference of the observed period from the frictionless one."""
         return self.cycles.period / self.free_period - 1.0
+
+    def inside_rolling(self, tol: float = 0.0) -> NDArray:
+        r"""Whether each observed cycle stays within the rolling turning points: :math:`\theta_1 - tol \le \theta_{\min}` and :math:`\theta_{\max} \le \theta_2 + tol` (tol in rad)."""
+        c = self.cycles
+        return (c.theta_min >= self.theta1 - tol) & (c.theta_max_next <= self.theta2 + tol)
+
+    def inside_free(self, tol: float = 0.0) -> NDArray:
+        r"""The same with the frictionless turning points."""
+        c = self.cycles
+        return (c.theta_min >= self.free_theta1 - tol) & (c.theta_max_next <= self.free_theta2 + tol)
 
     @property
     def min_error(self) -> NDArray:
