@@ -199,6 +199,12 @@ def test_asymptotic_inclination_against_long_simulation():
     assert abs(th_end[0] - pred) < 1e-3
     assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_threshold(top, 1)) == 0.0
     assert A.asymptotic_inclination(top, 2 * A.inverted_spin_threshold(top)) == np.pi
+    lams = np.array([[0.5, 1.0], [2.0, 10.0]]) * A.vertical_spin_threshold(top, 1)
+    vec = A.asymptotic_inclination(top, lams)
+    assert vec.shape == (2, 2)
+    assert all(vec[i] == A.asymptotic_inclination(top, lams[i]) for i in np.ndindex(2, 2))
+    with pytest.raises(ValueError, match="lam must be finite"):
+        A.asymptotic_inclination(top, np.inf)
 
 
 # ----------------------------------------------------------------------------- conservation laws
@@ -222,6 +228,25 @@ def test_lambda_conserved_energy_decreasing(top, data, mu):
     E_scale = abs(tr.E[0]) + top.I3 * np.abs(tr.omega[0]).max() ** 2
     assert np.allclose(tr.E - tr.E[0], -lost, atol=1e-6 * E_scale)
     assert np.all(np.diff(tr.E) <= 1e-11 * E_scale)
+
+
+def test_jellett_conserved_for_any_contact_force_symbolically():
+    """d/dt(L.a) = (a x F).a + L.(R alpha omega x e3) = 0 for an arbitrary force F and any omega, e3."""
+    R, al, I1, I3 = sp.symbols("R alpha I_1 I_3", positive=True)
+    w = sp.Matrix(sp.symbols("w1:4", real=True))
+    e3 = sp.Matrix(sp.symbols("n1:4", real=True))
+    F = sp.Matrix(sp.symbols("F1:4", real=True))
+    Z = sp.Matrix([0, 0, 1])
+    a = R * (al * e3 - Z)
+    L = I1 * w + (I3 - I1) * w.dot(e3) * e3      # valid for a unit e3; the identity below does not need |e3| = 1
+    rate = a.cross(F).dot(a) + L.dot(R * al * w.cross(e3))
+    assert sp.expand(rate) == 0
+    # and the energy balance: d/dt E = F . v_A for m v' = F - m g z, L' = a x F, s_z' = v_z
+    m, g = sp.symbols("m g", positive=True)
+    v = sp.Matrix(sp.symbols("v1:4", real=True))
+    # E = m v^2/2 + omega.L/2 + m g s_z; d(omega.L/2)/dt = omega.L' for the rigid body
+    dE = v.dot(F - m * g * Z) + w.dot(a.cross(F)) + m * g * v[2]
+    assert sp.expand(dE - F.dot(v + w.cross(a))) == 0
 
 
 # ----------------------------------------------------------------------------- errors
