@@ -180,6 +180,64 @@ def test_tumbling_states_are_gliding_free_solutions(top, theta, mu):
     assert np.abs(tr.E - tr.E[0]).max() < 1e-9 * tr.E[0]
 
 
+@settings(max_examples=25)
+@given(top=tops(), u=st.floats(0.03, 0.97), mu=st.floats(0.05, 2.0))
+def test_tumbling_stable_where_lambda_increases(top, u, mu):
+    """A tumbling state is asymptotically stable where lambda(theta) increases along the branch, unstable
+    where it decreases (a fold exchanges stability); at mu = 0 the eigenvalues are purely imaginary."""
+    assume(inverting(top))
+    theta = u * np.pi
+    ev = A.tumbling_eigenvalues(top, theta, mu)
+    scale = float(A.tumbling_states(top, theta)[0])
+    assert ev.shape == (5,)
+    assert np.all(np.abs(ev) > 1e-6 * scale)          # the neutral ones were removed, not these
+    h = 1e-5
+    _, _, lam = A.tumbling_states(top, np.array([theta - h, theta + h]))
+    slope = (lam[1] - lam[0]) / (2 * h) / float(A.tumbling_states(top, theta)[2])
+    assume(abs(slope) > 1e-3 and abs(ev[0].real) > 1e-7 * scale)   # away from a fold
+    assert (ev[0].real < 0) == (slope > 0)
+    ev0 = A.tumbling_eigenvalues(top, theta, 0.0)
+    assert np.all(np.abs(ev0.real) < 1e-6 * scale)
+
+
+def test_tumbling_fold_unstable_example():
+    """A top whose branch first falls from lambda_+: unstable there, stable past the minimum of lambda."""
+    top = DEFAULT_TOP.__class__(m=0.5, R=0.0625, alpha=0.375, I1=0.000732421875, I3=0.0009765625)
+    th = np.linspace(0.05, 1.2, 47)
+    lam = A.tumbling_states(top, th)[2]
+    k = np.argmin(lam)
+    assert 0 < k < th.size - 1                       # lambda(theta) has an interior minimum
+    rate = A.tumbling_growth_rate(top, th, 0.25)
+    assert np.all(rate[: k - 1] > 0) and np.all(rate[k + 2:] < 0)
+    with pytest.raises(ValueError, match="not increasing"):
+        A.tumbling_inclination(top, 0.5 * (lam[k] + lam[-1]))
+
+
+def test_tumbling_states_of_the_default_top_all_stable():
+    th = np.linspace(0.02, np.pi - 0.02, 40)
+    assert np.all(A.tumbling_growth_rate(DEFAULT_TOP, th, 0.3) < 0)
+    assert np.all(np.diff(A.tumbling_states(DEFAULT_TOP, th)[2]) > 0)
+
+
+def test_tumbling_decay_rate_against_simulation():
+    """Tilted 0.02 rad off the tumbling state at theta = 1.9: the wobble amplitude decays at the slowest rate."""
+    top = DEFAULT_TOP
+    theta = 1.9
+    phid, w3, _ = A.tumbling_states(top, theta)
+    y0 = np.array([theta + 0.02, 0.0, 0.0, 0.0, float(phid), float(w3)])
+    tr = simulate_sliding(top, y0, np.arange(0.0, 8.0, 1e-3), 0.3, v0=[0.0, 0.0], rtol=1e-10, atol=1e-12)
+    from ttlib.inversion import wobble_cycles
+    cyc = wobble_cycles(tr.t, tr.theta)
+    amp = 0.5 * (0.5 * (cyc.theta_max + cyc.theta_max_next) - cyc.theta_min)
+    late = cyc.t_start > 2.0
+    slope = np.polyfit(cyc.t_start[late], np.log(amp[late]), 1)[0]
+    rate = A.tumbling_eigenvalues(top, theta, 0.3)[0]
+    assert np.isclose(slope, rate.real, rtol=0.05)
+    assert np.isclose(2 * np.pi / np.median(cyc.period), abs(rate.imag), rtol=0.05)
+    # and theta returns to the tumbling state of the (slightly changed) lambda
+    assert abs(tr.theta[-1] - A.asymptotic_inclination(top, tr.lam[0])) < 1e-3
+
+
 def test_tumbling_branch_joins_the_thresholds():
     top = DEFAULT_TOP
     _, _, lam = A.tumbling_states(top, np.array([0.0, np.pi]))
@@ -258,6 +316,10 @@ def test_errors():
         A.vertical_spin_threshold(top, True)
     with pytest.raises(ValueError, match="mu must be"):
         A.linearised_sliding_matrix(top, 10.0, 1, -1.0)
+    with pytest.raises(ValueError, match="theta must lie strictly"):
+        A.tumbling_eigenvalues(top, 0.0, 0.3)
+    with pytest.raises(ValueError, match="no tumbling state"):
+        A.tumbling_eigenvalues(DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.1, I1=1.5 * 8e-6, I3=8e-6), 2.5, 0.3)
     with pytest.raises(ValueError, match="tilt must lie"):
         A.vertical_spin_state(top, 1, 1e-4, 2.0)
     with pytest.raises(ValueError, match="theta must lie"):

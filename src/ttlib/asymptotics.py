@@ -57,7 +57,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sliding_eigenvalues",
            "pole_wobble_period", "growth_rate", "perturbed_vertical_spins", "final_inclinations",
            "vertical_spin_lambda", "vertical_spin_threshold", "inverted_spin_threshold",
-           "tumbling_states", "tumbling_inclination", "asymptotic_inclination", "vertical_spin_state"]
+           "tumbling_states", "tumbling_inclination", "tumbling_eigenvalues", "tumbling_growth_rate", "asymptotic_inclination", "vertical_spin_state"]
 
 
 def _check_pole(pole: int) -> int:
@@ -295,6 +295,78 @@ def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray
     return phid, w3, lam
 
 
+#: number of neutral directions of a tumbling state in the rotating frame (see :func:`tumbling_eigenvalues`)
+TUMBLING_NEUTRAL = 3
+
+
+def tumbling_eigenvalues(top: "TippeTop", theta: float, mu: float, rel_step: float = 1e-7) -> NDArray:
+    r"""Eigenvalues [1/s] of the sliding top linearised about the tumbling state at θ, neutral ones removed.
+
+    In the frame rotating with :math:`\dot\varphi` about :math:`\hat z` the tumbling state
+    (:func:`tumbling_states`) is an equilibrium of the sliding equations for
+    :math:`X = (\omega, \hat 3, v_{xy})` (8 components, :math:`\hat 3` in
+    :math:`\mathbb R^3`): :math:`\dot X = f(X) - \dot\varphi\,\hat z\times X` componentwise,
+    f the sliding kernel (:func:`ttlib.sliding.sliding_kernel`, exact normal force).
+    Its Jacobian, by central differences with steps ``rel_step`` times the
+    natural scales, has ``TUMBLING_NEUTRAL`` = 3 eigenvalues zero to
+    difference accuracy: :math:`|\hat 3|` (conserved by the flow), the angle
+    about :math:`\hat z` and the position along the family of tumbling states
+    (λ is conserved; a Jordan pair with the angle).  The other five decide
+    the stability.
+
+    Returns
+    -------
+    ndarray, shape (5,), complex
+        Sorted by real part, largest first.
+
+    Raises
+    ------
+    ValueError
+        For θ outside (0, π) or where no tumbling state exists.
+    """
+    from .kinematics import euler_to_vector
+    from .sliding import sliding_kernel
+    mu = _check_mu(mu)
+    theta = float(theta)
+    if not 0.0 < theta < np.pi:
+        raise ValueError(f"theta must lie strictly between 0 and pi, got {theta!r}")
+    phid, w3, _ = tumbling_states(top, theta)
+    if not np.isfinite(phid):
+        raise ValueError("there is no tumbling state at this theta (alpha + (gamma - 1) cos theta <= 0)")
+    phid = float(phid)
+    x0 = euler_to_vector(np.array([theta, 0.0, 0.0, 0.0, phid, float(w3)]))
+    X0 = np.concatenate([x0, [0.0, 0.0]])
+    f = sliding_kernel(top, mu)
+
+    def zcross(u):
+        return np.array([-u[1], u[0], 0.0])
+
+    def rhs(X):
+        d = f(np.concatenate([X[:3], X[3:6], [1.0, 0.0, 0.0, 0.0, 0.0], X[6:8]]))[0]
+        dw = np.asarray(d[:3]) - phid * zcross(X[:3])
+        de = np.asarray(d[3:6]) - phid * zcross(X[3:6])
+        dv = np.asarray(d[11:13]) - phid * zcross(np.r_[X[6:8], 0.0])[:2]
+        return np.concatenate([dw, de, dv])
+
+    w_scale = np.abs(x0[:3]).max()
+    steps = rel_step * np.r_[np.full(3, w_scale), np.ones(3), np.full(2, top.R * w_scale)]
+    J = np.empty((8, 8))
+    for k in range(8):
+        e = np.zeros(8)
+        e[k] = steps[k]
+        J[:, k] = (rhs(X0 + e) - rhs(X0 - e)) / (2 * steps[k])
+    ev = np.linalg.eigvals(J)
+    ev = ev[np.argsort(np.abs(ev))][TUMBLING_NEUTRAL:]
+    return ev[np.argsort(-ev.real)]
+
+
+def tumbling_growth_rate(top: "TippeTop", theta: ArrayLike, mu: float) -> NDArray:
+    r"""The largest real part [1/s] of :func:`tumbling_eigenvalues` (negative: asymptotically stable), vectorised over θ."""
+    th = np.asarray(theta, dtype=float)
+    out = np.array([tumbling_eigenvalues(top, x, mu)[0].real for x in th.reshape(-1)]).reshape(th.shape)
+    return out[()] if out.ndim == 0 else out
+
+
 def _check_inverting(top: "TippeTop") -> None:
     if not 1.0 - top.alpha < top.gamma < 1.0 + top.alpha:
         raise ValueError(f"the top must satisfy 1 - alpha < gamma < 1 + alpha (gamma = {top.gamma:.6g}, "
@@ -323,19 +395,23 @@ def tumbling_inclination(top: "TippeTop", lam: float) -> float:
     return float(brentq(lambda th: float(tumbling_states(top, th)[2]) - lam, 0.0, np.pi, xtol=1e-15, rtol=1e-15))
 
 
-def asymptotic_inclination(top: "TippeTop", lam: float) -> float:
-    r"""The θ [rad] of the stable asymptotic state for Jellett's integral λ (1 − α < γ < 1 + α).
+def asymptotic_inclination(top: "TippeTop", lam: ArrayLike) -> NDArray:
+    r"""The θ [rad] of the stable asymptotic state for Jellett's integral λ (1 − α < γ < 1 + α), vectorised.
 
-    0 if :math:`|\lambda| < \lambda_+`, π if :math:`|\lambda| > \lambda_-`, else the
-    tumbling inclination (:func:`tumbling_inclination`).
+    0 if :math:`|\lambda| \le \lambda_+`, π if :math:`|\lambda| \ge \lambda_-`, else the
+    tumbling inclination (:func:`tumbling_inclination`, one root search per value).
     """
     _check_inverting(top)
-    lam = abs(float(lam))
-    if lam <= vertical_spin_threshold(top, 1):
-        return 0.0
-    if lam >= vertical_spin_threshold(top, -1):
-        return float(np.pi)
-    return tumbling_inclination(top, lam)
+    lam = np.abs(np.asarray(lam, dtype=float))
+    if not np.all(np.isfinite(lam)):
+        raise ValueError("lam must be finite")
+    lo, hi = vertical_spin_threshold(top, 1), vertical_spin_threshold(top, -1)
+    out = np.where(lam <= lo, 0.0, np.pi)
+    flat = out.reshape(-1)
+    for i, x in enumerate(lam.reshape(-1)):
+        if lo < x < hi:
+            flat[i] = tumbling_inclination(top, x)
+    return out[()] if out.ndim == 0 else out
 
 
 # ----------------------------------------------------------------------------- simulations
