@@ -39,6 +39,12 @@ Vertical spins
     (Ebenfeld and Scheck 1995; Bou-Rabee, Marsden and Romero 2004; Rutstam).
     In this library's normalisation :math:`\lambda = -L\cdot a/R`; with the
     paper's :math:`-L\cdot a` the thresholds carry :math:`R^3` instead of R.
+
+Stability of the tumbling states
+    :func:`tumbling_eigenvalues` linearises the sliding equations about a
+    tumbling state in the frame rotating with it.  Numerically (tested over
+    random tops, not proved) a tumbling state is asymptotically stable where
+    λ(θ) increases along the branch and unstable where it decreases.
 """
 from __future__ import annotations
 
