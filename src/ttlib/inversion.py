@@ -188,7 +188,9 @@ def rolling_nutation(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike
 
     :func:`ttlib.separation.turning_points` (vectorised, the well containing
     ``theta0``) and :func:`ttlib.separation.nutation_period` (one quadrature
-    per triple; ``nan`` for a numerical precession).
+    per triple; ``nan`` for a numerical precession).  Where a sampled state lies a
+    rounding error below the potential (:math:`E < V(\cos\theta_0)`), E is raised to
+    :math:`V(\cos\theta_0)`: θ0 is then itself a turning point.
 
     Returns
     -------
