@@ -12,6 +12,7 @@ parts:
       - file: book/05_lagrange_top
       - file: book/06_atlas
       - file: book/07_rolling_feasibility
+      - file: book/08_inversion
   - caption: Back matter
     chapters:
       - file: book/appendix_errata

@@ -12,7 +12,20 @@ equations   vector and coordinate equations of the rolling top, contact force
 integrals   Routh's D, Jellett's lambda, the energy E
 simulation  rolling trajectories (:func:`simulate`, :class:`Trajectory`)
 sliding     the rolling and sliding top with friction
+separation  the separation equation: g, V, turning points, periods, motion by quadrature
+special     special motions (vertical rotations, precessions, pendulum types)
+lagrange    the Lagrange top and its exact elliptic solution
+limits      the limits in which the rolling top becomes a Lagrange top
+atlas       the phase-space atlas: minimal surface, special curves, cusp surface, classification
+gallery     the paper's letters as real, simulated motions
+friction    normal force and the friction cone along rolling motions
+stability   stationary rolling motions and their stability
+asymptotics the sliding top's gliding-free states, thresholds and stability
+inversion   the inverting top, its instantaneous integrals and the nutation comparison
 symbolic    sympy derivations used by the book and the tests
+kane        an independent derivation by Kane's method (sympy.physics.mechanics)
+derivation_cache  the on-disk cache of the slow derivations
+errata      every formula of the paper with its computed verdict (errata_checks, errata_evidence)
 drawing     figures of the top itself
 """
 from .kinematics import euler_to_vector, vector_to_euler

@@ -53,6 +53,9 @@ def _atlas_grid() -> NDArray:
 #: θ grid (rad) on which the minima of V are bracketed before polishing.
 ATLAS_GRID: NDArray = _atlas_grid()
 
+#: rows of (D, λ) evaluated together by :func:`minimal_surface`
+CHUNK = 1024
+
 
 #: the grid columns evaluated in the expanded quadratic form (a fast matrix product) form
 #: one contiguous block; the others, within 0.05 rad of a pole, are evaluated in the
@@ -171,8 +174,10 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
     E_out = np.empty(Df.size)
     th_out = np.empty(Df.size)
     g = ATLAS_GRID
-    for start in range(0, Df.size, 65536):
-        sl = slice(start, start + 65536)
+    # chunks small enough for the grid (1024 x 121 doubles) to stay in cache and be reused by
+    # the allocator: large fresh arrays cost page faults (2x slower at 65536 rows)
+    for start in range(0, Df.size, CHUNK):
+        sl = slice(start, start + CHUNK)
         Dl, ll = Df[sl], lf[sl]
         order, vals = _candidates(top, Dl, ll, 2)
         best_E = np.full(Dl.size, np.inf)
@@ -692,8 +697,8 @@ def well_count(top: "TippeTop", D: ArrayLike, lam: ArrayLike, n: int = 2000) -> 
                                    np.pi - near]))
     Df, lf = D.ravel(), lam.ravel()
     out = np.empty(Df.size, dtype=int)
-    for start in range(0, Df.size, 2000):
-        sl = slice(start, start + 2000)
+    for start in range(0, Df.size, 2048):
+        sl = slice(start, start + 2048)
         dV = dV_dtheta(top, th[None, :], Df[sl, None], lf[sl, None])
         out[sl] = ((dV[:, :-1] < 0) & (dV[:, 1:] > 0)).sum(axis=1)
     return out.reshape(D.shape)

@@ -225,6 +225,21 @@ class TippeTop:
         from .stability import tumbling_state
         return tumbling_state(self, theta0)
 
+    def sliding_spin_threshold(self, pole: int = -1) -> float:
+        """|λ| at which the sliding top's vertical spin changes stability; see :func:`ttlib.asymptotics.vertical_spin_threshold`."""
+        from .asymptotics import vertical_spin_threshold
+        return vertical_spin_threshold(self, pole)
+
+    def gliding_free_states(self, theta: "ArrayLike"):
+        """φ̇, ω3, λ of the tumbling states at θ; see :func:`ttlib.asymptotics.tumbling_states`."""
+        from .asymptotics import tumbling_states
+        return tumbling_states(self, theta)
+
+    def asymptotic_inclination(self, lam: "ArrayLike") -> "NDArray":
+        """θ of the sliding top's stable asymptotic state; see :func:`ttlib.asymptotics.asymptotic_inclination`."""
+        from .asymptotics import asymptotic_inclination
+        return asymptotic_inclination(self, lam)
+
     # -------------------------------------------------------------- simulation
     def simulate(self, y0: "ArrayLike", t_eval: "ArrayLike", **kwargs) -> "Trajectory":
         """Integrate a rolling motion; see :func:`ttlib.simulation.simulate`."""
@@ -236,6 +251,11 @@ class TippeTop:
         """Integrate a rolling-and-sliding motion; see :func:`ttlib.sliding.simulate_sliding`."""
         from .sliding import simulate_sliding
         return simulate_sliding(self, y0, t_eval, mu, **kwargs)
+
+    def simulate_inversion(self, t: "ArrayLike", **kwargs) -> "SlidingTrajectory":
+        """The inversion from a fast spin near θ = 0; see :func:`ttlib.inversion.simulate_inversion`."""
+        from .inversion import simulate_inversion
+        return simulate_inversion(self, t, **kwargs)
 
 
 def _default_top() -> TippeTop:
