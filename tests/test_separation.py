@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 from hypothesis import assume, given, settings, strategies as st
 
-from ttlib import DEFAULT_TOP
+from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import separation as S
 from ttlib import symbolic as SY
 from ttlib.simulation import axis_turning_times
@@ -251,3 +251,21 @@ def test_theta0_outside_the_allowed_region_is_an_error():
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     with pytest.raises(ValueError, match=r"theta0 is not in the allowed region"):
         top.turning_points(D, lam, E, theta0=2.5)
+
+
+def test_turning_points_from_a_turning_point_of_a_narrow_band():
+    """Regression (found by hypothesis): theta0 exactly at a turning point of a band narrower than
+    the grid spacing once returned theta1 = theta2 = theta0.  The band must not depend on which
+    allowed theta0 is given, and the period must be that of the simulation."""
+    top = TippeTop(m=0.026031111785127677, R=0.08314220830342457, alpha=0.13105735081016537,
+                   I1=5.64956327529598e-05, I3=0.00010271933227810869)
+    th = 1.6476403323338007
+    y0 = np.array([th, 0.0, 0.0, 0.0, 0.0, -5.842088640058506 * np.sqrt(top.g / top.R)])
+    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    t1, t2 = top.turning_points(D, lam, E, theta0=th)
+    r1, r2 = top.turning_points(D, lam, E)
+    assert t1 < th - 1e-3 and abs(t2 - th) < 1e-12
+    assert abs(t1 - r1) < 1e-12 and abs(t2 - r2) < 1e-12
+    T = top.nutation_period(D, lam, E, theta0=th)
+    ev = axis_turning_times(top, y0, 2.5 * T, which="max")
+    assert abs(np.diff(ev).mean() - T) <= 1e-9 * T

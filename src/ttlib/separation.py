@@ -311,6 +311,37 @@ def _check_energy(top, D, lam, E, theta0):
     return theta0
 
 
+def _dV_dtheta(top, theta, D, lam):
+    """Exact (complex-step) dV/dθ from the N form, away from the poles."""
+    h = 1e-30
+    th = np.asarray(theta, dtype=complex) + 1j * h
+    U, k1, k2, k3, q = _n_form(top, np.cos(th), np.sin(th) ** 2)
+    N = lam + q * D
+    return np.imag(U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)) / h
+
+
+def _inside_the_band(top, D, lam, E, theta0):
+    """theta0, moved a little into the band where it is (to rounding) a turning point itself.
+
+    A turning point as the reference would leave one of its brackets with E − V ≈ 0
+    at the end, of either sign, and the other turning point could be missed.
+    """
+    t0 = theta0.copy()
+    gap = E - V_theta(top, t0, D, lam)
+    edge = (gap <= 1e-12 * np.maximum(np.abs(E), top.mgR)) & (t0 > 0.0) & (t0 < np.pi)
+    if np.any(edge):
+        slope = _dV_dtheta(top, t0[edge], D[edge], lam[edge])
+        idx = np.flatnonzero(edge)
+        for h in (1e-8, 1e-6, 1e-4, 1e-2):
+            cand = np.clip(t0[idx] - np.sign(slope) * h, 0.0, np.pi)
+            ok = (slope != 0) & (E[idx] - V_theta(top, cand, D[idx], lam[idx]) > 0)
+            t0[idx[ok]] = cand[ok]
+            idx, slope = idx[~ok], slope[~ok]
+            if idx.size == 0:
+                break
+    return t0
+
+
 def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
                    theta0: ArrayLike | None = None) -> tuple[NDArray, NDArray]:
     r"""The latitudes :math:`\theta_1 \le \theta_2` between which the axis moves, vectorised.
@@ -332,7 +363,8 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
     D, lam, E = np.broadcast_arrays(_finite("D", D), _finite("lam", lam), _finite("E", E))
     theta0 = np.broadcast_to(_check_energy(top, D, lam, E, theta0), D.shape)
     shape = D.shape
-    Df, lf, Ef, t0f = D.ravel(), lam.ravel(), E.ravel(), theta0.ravel()
+    Df, lf, Ef = D.ravel(), lam.ravel(), E.ravel()
+    t0f = _inside_the_band(top, Df, lf, Ef, np.array(theta0, dtype=float).ravel())
     th1 = np.empty(Df.size)
     th2 = np.empty(Df.size)
     grid = np.concatenate([[0.0], THETA_GRID, [np.pi]])
