@@ -69,6 +69,15 @@ SUB_INDEX = _page(
     "sub", "<p>" + INLINE.format("a^2+b^2=c^2") + " <a href='../clean.html#top-heading'>up</a></p>"
 ).replace('src="mathjax/tex-chtml.js"', 'src="../mathjax/tex-chtml.js"')
 
+# plotly.js as the book embeds it (from the pinned plotly package); a 3-D figure needs WebGL
+PLOTLY_JS = Path(importlib.util.find_spec("plotly").origin).parent / "package_data" / "plotly.min.js"
+PLOT = _page(
+    "plot",
+    "<script src='plotly.min.js'></script>\n<div id='good-plot' class='plotly-graph-div' style='width:400px;height:300px'></div>\n"
+    "<script>Plotly.newPlot('good-plot', [{type: 'scatter3d', mode: 'lines', x: [0, 1, 2], y: [0, 1, 0], z: [1, 0, 1]}]);</script>",
+    mathjax=False,
+)
+
 FAULTS = {
     # page name: (html, category that must be reported, text the report must contain)
     "merror.html": (_page("merror", "<p>" + INLINE.format(r"\mathbbm{1}_A") + "</p>"), "math", "mathbbm"),
@@ -86,6 +95,8 @@ FAULTS = {
     ),
     "console.html": (_page("console", "<script>console.error('planted console error');</script>", mathjax=False),
                      "console", "planted console error"),
+    "noplot.html": (_page("noplot", "<div id='lost-plot' class='plotly-graph-div'></div>", mathjax=False),
+                    "plot", "lost-plot"),
 }
 
 
@@ -101,6 +112,8 @@ def _write_site(root: Path, faults: bool) -> Path:
     (root / "other.html").write_text(OTHER)
     (root / "sub" / "index.html").write_text(SUB_INDEX)
     if faults:
+        (root / "plotly.min.js").symlink_to(PLOTLY_JS)
+        (root / "plot.html").write_text(PLOT)
         for name, (html, _, _) in FAULTS.items():
             (root / name).write_text(html)
     return root
@@ -123,14 +136,18 @@ def report(browser, tmp_path_factory):
 
 
 def test_all_pages_visited(report):
-    expected = {"clean.html", "other.html", "sub/index.html", *FAULTS}
+    expected = {"clean.html", "other.html", "sub/index.html", "plot.html", *FAULTS}
     assert set(report.pages) == expected
 
 
-@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html"])
+@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html", "plot.html"])
 def test_clean_pages_pass(report, page):
     res = report.pages[page]
     assert res.failures == [], report.format()
+
+
+def test_a_drawn_3d_plot_is_counted(report):
+    assert report.pages["plot.html"].plot_count == 1
 
 
 def test_clean_page_really_typeset_and_loaded(report):

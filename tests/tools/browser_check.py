@@ -16,6 +16,8 @@ in a thread) and every ``.html`` page under it is opened in Debian's
               MathJax did not load;
 ``image``     an ``<img>`` that did not load (``naturalWidth == 0``), or an
               ``<iframe>``/``<object>``/``<embed>`` whose target is missing;
+``plot``      a plotly figure (``.plotly-graph-div``) that plotly did not draw,
+              or a 3-D one drawn without a WebGL canvas;
 ``link``      an internal ``<a href>`` whose target file is not in the build,
               or whose ``#anchor`` is no ``id`` (nor ``<a name>``) in the
               rendered DOM of the target page;
@@ -70,6 +72,7 @@ class PageResult:
     failures: list[Failure] = field(default_factory=list)
     math_count: int = 0
     img_count: int = 0
+    plot_count: int = 0
     link_count: int = 0
     request_count: int = 0
 
@@ -97,7 +100,7 @@ class Report:
             p = self.pages[name]
             status = "ok  " if p.ok else "FAIL"
             lines.append(
-                f"  {status} {name}  (math: {p.math_count}, img: {p.img_count}, "
+                f"  {status} {name}  (math: {p.math_count}, img: {p.img_count}, plots: {p.plot_count}, "
                 f"links: {p.link_count}, requests: {p.request_count})"
             )
             for f in p.failures:
@@ -194,6 +197,12 @@ const done = arguments[arguments.length - 1];
     out.mathjaxLoaded = true;
     try { await MJ.startup.promise; } catch (e) { out.mathjaxError = String(e); }
   }
+  // plotly figures: wait until each has been drawn (Plotly sets _fullLayout when done)
+  const plots = Array.from(document.querySelectorAll('.plotly-graph-div'));
+  const t0 = Date.now();
+  while (plots.some(p => !p._fullLayout) && window.Plotly && Date.now() - t0 < 20000) {
+    await new Promise(r => setTimeout(r, 100));
+  }
   const imgs = Array.from(document.images);
   await Promise.all(imgs.map(img => {
     if (img.loading === 'lazy') img.loading = 'eager';
@@ -235,6 +244,14 @@ return {
     url: e.tagName.toLowerCase() === 'object' ? e.data : e.src})),
   links: Array.from(document.querySelectorAll('a[href]')).map(a => ({raw: a.getAttribute('href'), url: a.href})),
   declaresIcon: document.querySelector('link[rel~="icon"]') !== null,
+  plots: Array.from(document.querySelectorAll('.plotly-graph-div')).map(d => ({
+    id: d.id,
+    drawn: Boolean(d._fullLayout) && d.classList.contains('js-plotly-plot'),
+    // a 3-D scene draws into a WebGL canvas; without WebGL plotly writes a notice instead
+    canvas: d.querySelector('.gl-container canvas, canvas') !== null,
+    svg: d.querySelector('svg.main-svg') !== null,
+    scene: Boolean(d._fullLayout && Object.keys(d._fullLayout).some(k => /^scene\d*$/.test(k))),
+    notice: (d.querySelector('.no-webgl, .gl-container + div') || {}).textContent || ''})),
   ids: Array.from(document.querySelectorAll('[id]')).map(e => e.id)
         .concat(Array.from(document.querySelectorAll('a[name]')).map(e => e.getAttribute('name'))),
 };
@@ -405,6 +422,14 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
             res.failures.append(Failure("image", f"<{emb['tag']}> points outside the site: {emb['raw']!r}"))
         elif not tgt[0].is_file():
             res.failures.append(Failure("image", f"<{emb['tag']}> target missing: {emb['raw']!r}"))
+
+    # (b') interactive figures: every plotly figure must have been drawn, a 3-D one into a canvas
+    res.plot_count = len(info["plots"])
+    for plot in info["plots"]:
+        if not plot["drawn"] or not (plot["svg"] or plot["canvas"]):
+            res.failures.append(Failure("plot", f"plotly figure not drawn: #{plot['id']}"))
+        elif plot["scene"] and not plot["canvas"]:
+            res.failures.append(Failure("plot", f"3-D plotly figure without a WebGL canvas: #{plot['id']}"))
 
     # (c) internal links
     ids[path] = set(info["ids"])
