@@ -190,19 +190,12 @@ def precession_friction_need(top: "TippeTop", theta0: ArrayLike, phi_dot: ArrayL
     return top.R * np.sin(th) * np.abs(phd * (w3 + phd * (top.alpha - np.cos(th)))) / top.g
 
 
-#: distance from a pole [rad] beyond which V is evaluated accurately on a vertical-ratio line
-_POLE_OFFSET = 1e-6
-
 
 def turning_latitudes(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> tuple[NDArray, NDArray]:
     r"""Turning latitudes θ1 ≤ θ2 of the motions (D, λ, E), also for motions through a pole (vectorised).
 
-    From :func:`ttlib.atlas.classify`, except for the nutations that pass through
-    a pole (on a vertical-ratio line, E above the minimal surface and
-    :math:`V(\pm1) < E`): there that pole is one end and the other is found by
-    :func:`ttlib.separation.turning_points` started ``1e-6`` rad off the pole.
-    (Within ~1e-14 rad of the pole the term :math:`N^2/\sin^2\theta` of V is
-    dominated by the rounding of N, which misleads a root bracket ending there.)
+    Those of :func:`ttlib.atlas.classify` (a pole is one end of the band of the
+    nutations that pass through it, on a vertical-rotation line above V(pole)).
 
     Raises
     ------
@@ -210,28 +203,7 @@ def turning_latitudes(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLik
         If a triple lies below the minimal surface.
     """
     cls = atlas.classify(top, D, lam, E)
-    D, lam, E = np.broadcast_arrays(*(np.asarray(x, float) for x in (D, lam, E)))
-    t1 = np.array(cls.theta1, dtype=float, copy=True).ravel()
-    t2 = np.array(cls.theta2, dtype=float, copy=True).ravel()
-    Df, lf, Ef = D.ravel(), lam.ravel(), E.ravel()
-    nutating = np.ravel(cls.kind) != "vertical rotation"
-    nutating &= np.ravel(cls.kind) != "precession"
-    scale = np.maximum(np.abs(Ef), top.mgR)
-    for pole in (0.0, np.pi):
-        Vp = S.V_theta(top, np.full(Df.shape, pole), Df, lf)
-        reach = np.flatnonzero(nutating & np.isfinite(Vp) & (Vp < Ef - 1e-12 * scale))
-        if reach.size == 0:
-            continue
-        off = _POLE_OFFSET if pole == 0.0 else np.pi - _POLE_OFFSET
-        a, b = S.turning_points(top, Df[reach], lf[reach], Ef[reach], theta0=np.full(reach.size, off))
-        if pole == 0.0:
-            t1[reach] = 0.0
-            t2[reach] = np.where(t2[reach] == np.pi, np.pi, b)
-        else:
-            t2[reach] = np.pi
-            t1[reach] = np.where(t1[reach] == 0.0, 0.0, a)
-    shape = D.shape
-    t1, t2 = t1.reshape(shape), t2.reshape(shape)
+    t1, t2 = np.asarray(cls.theta1, dtype=float), np.asarray(cls.theta2, dtype=float)
     return (t1[()], t2[()]) if t1.ndim == 0 else (t1, t2)
 
 
