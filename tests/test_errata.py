@@ -30,7 +30,7 @@ def test_records_have_required_fields():
         assert r.verdict in E.VERDICTS
         assert callable(r.check)
         assert (r.corrected is not None) == r.is_erratum
-        assert r.section.split(" ")[0] in {"1", "2", "3", "4"}
+        assert r.section.split(" ")[0] in {"1", "2", "3", "4", "5"}
 
 
 def test_ids_unique():

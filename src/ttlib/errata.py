@@ -27,6 +27,12 @@ from typing import Callable
 
 from .errata_checks import Evidence
 from .errata_evidence import (  # noqa: F401 - the checks of the records
+    _chk_atlas_above,
+    _chk_atlas_f_g,
+    _chk_atlas_lines_e_h,
+    _chk_atlas_surface_precessions,
+    _chk_final_stationary,
+    _chk_list_f_iii_loops,
     _chk_V_lines,
     _chk_acc,
     _chk_axis_equation,
@@ -183,6 +189,9 @@ POLY = "exact polynomial arithmetic (sympy) at random rational parameters"
 LAGR = "from the Lagrangian with sympy, exact at 6 random rational states"
 SLIDE = ("exact rational arithmetic with random sliding data (v_A, F) at 6 states, "
          "using the equations of motion (TTnewtondyn)")
+NUM = ("double-precision numerics with ttlib.atlas (minimal surface, classification) for the "
+       "default top and three other tops")
+NUM_SIM = NUM + ", and rolling simulations (DOP853 at 1e-13)"
 
 
 # =========================================================================== the list
@@ -190,6 +199,7 @@ S1 = "1 Introduction"
 S2 = "2 Vector equations of the rolling and sliding TT"
 S3 = "3 Coordinate form of the rolling TT equations. Integrals of motion"
 S4 = "4 Separation equations for rTT"
+S5 = "5 Final remarks"
 
 ERRATA: tuple[Erratum, ...] = (
     Erratum("intro-jellett", S1, "inline", "paragraph 5", "Jellett's integral in vector form",
@@ -436,6 +446,41 @@ ERRATA: tuple[Erratum, ...] = (
             r"\operatorname{sign}(D)\,\dot\varphi > 0\ \text{at}\ \theta_2,\ \operatorname{sign}(D)\,\dot\varphi < 0\ \text{at}\ \theta_1",
             "claim fails", EXACT_SQRT, _chk_list_f_iii,
             note="Holds as printed for D > 0; for D < 0 the signs are reversed."),
+    Erratum("list-f-iii-loops", S4, "list f) (iii)", "loops", "the turning circle of the loops",
+            r"\text{loops when touching the latitude circle}\ \theta_1",
+            r"\text{loops when touching the latitude circle}\ \theta_2",
+            "claim fails", NUM, _chk_list_f_iii_loops,
+            note="Loops sit where phi_dot runs against the net precession per period; for the rolling top "
+                 "that is the lower circle theta_2, as for its cusps (book chapter 6)."),
+    Erratum("atlas-surface-precessions", S4, "Fig. 3 discussion", "minimal surface",
+            "the points of the minimal surface are precessions",
+            r"(D, \lambda, E_{\min}(D, \lambda)):\ \theta = \theta_0 = \text{const}",
+            None, "claim holds", NUM_SIM, _chk_atlas_surface_precessions),
+    Erratum("atlas-lines-e-h", S4, "Fig. 3 discussion", "vertical rotations",
+            "the vertical rotations as lines of the minimal surface",
+            r"\theta_0 = 0,\ \pi:\ \text{points on the lines e and h of the minimal surface}",
+            r"\theta_0 = 0:\ \text{every spin};\quad \theta_0 = \pi:\ \text{only for}\ "
+            r"\omega_3^2 \ge \frac{4mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}{(I_3 + mR^2(1+\alpha))^2}",
+            "claim fails", NUM, _chk_atlas_lines_e_h,
+            note="A slower inverted spin is a maximum of V on its line: its energy V(pi) lies above the "
+                 "minimal surface, and its triple is shared with the nutation that approaches theta = pi "
+                 "asymptotically (book chapter 6; the threshold is derived in chapter 7)."),
+    Erratum("atlas-above", S4, "Fig. 3 discussion", "above the surface",
+            "generic points above the minimal surface are nutations a, b, c",
+            r"E > E_{\min}(D, \lambda),\ (D, \lambda)\ \text{generic}:\ \text{waves, cusps or loops}",
+            None, "claim holds", NUM, _chk_atlas_above,
+            note="Not generic, and not in the paper's list: on the half-planes D = r lambda of the vertical "
+                 "rotations above V(pole) the axis passes through the vertical (book chapter 6)."),
+    Erratum("atlas-f-g", S4, "Fig. 3 discussion", "f and g",
+            "spherical-pendulum type above D = 0, planar-pendulum type above D = lambda = 0",
+            r"\text{f above the line}\ D = 0,\ \text{g above the point}\ D = \lambda = 0",
+            None, "claim holds", NUM, _chk_atlas_f_g),
+    Erratum("final-stationary", S5, "Final remarks", "stationary motions",
+            "the stationary motions with a vertical reaction force",
+            r"\boldsymbol F \parallel \hat z\ \text{only for the vertical spins and the tumbling motions}",
+            None, "claim holds", NUM, _chk_final_stationary,
+            note="Checked for the reaction force. Their stability: the rolling top's vertical spins in "
+                 "book chapter 7, the sliding top's asymptotic states in chapter 8."),
 )
 
 
