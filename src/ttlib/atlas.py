@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import separation as S
+from .separation import V_theta_complex, dV_dtheta  # noqa: F401 - part of the atlas's API
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -91,21 +92,6 @@ def _V_grid(top: "TippeTop", D: NDArray, lam: NDArray) -> NDArray:
     t += Un
     out[:, _NEAR] = t
     return out
-
-
-def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    """V(cos θ, D, λ) for complex θ (the same formula, analytically continued), for complex-step derivatives."""
-    theta = np.asarray(theta, dtype=complex)
-    U, k1, k2, k3, q = S._n_form(top, np.cos(theta), np.sin(theta) ** 2)
-    N = lam + q * D
-    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
-
-
-def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step, :math:`\mathrm{Im}\,V(\theta + ih)/h`."""
-    h = 1e-30
-    theta = np.asarray(theta, dtype=float)
-    return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
 
 
 def _polish(top, theta, lo, hi, D, lam, max_iterations=30):

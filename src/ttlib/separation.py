@@ -45,7 +45,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "minimum_of_V", "turning_points",
     "nutation_period", "precession_per_period", "state_from_integrals", "motion_from_integrals",
-    "Motion", "THETA_GRID", "rates",
+    "Motion", "THETA_GRID", "rates", "V_theta_complex", "dV_dtheta",
 ]
 
 _EPS = np.finfo(float).eps
@@ -311,13 +311,19 @@ def _check_energy(top, D, lam, E, theta0):
     return theta0
 
 
-def _dV_dtheta(top, theta, D, lam):
-    """Exact (complex-step) dV/dθ from the N form, away from the poles."""
-    h = 1e-30
-    th = np.asarray(theta, dtype=complex) + 1j * h
-    U, k1, k2, k3, q = _n_form(top, np.cos(th), np.sin(th) ** 2)
+def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    """V(cos θ, D, λ) for complex θ (the N form of :func:`_n_form`, analytically continued), for complex-step derivatives."""
+    theta = np.asarray(theta, dtype=complex)
+    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
     N = lam + q * D
-    return np.imag(U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)) / h
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
+def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step, :math:`\mathrm{Im}\,V(\theta + ih)/h` (exact to rounding; 0 < θ < π)."""
+    h = 1e-30
+    theta = np.asarray(theta, dtype=float)
+    return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
 
 
 def _inside_the_band(top, D, lam, E, theta0):
@@ -330,7 +336,7 @@ def _inside_the_band(top, D, lam, E, theta0):
     gap = E - V_theta(top, t0, D, lam)
     edge = (gap <= 1e-12 * np.maximum(np.abs(E), top.mgR)) & (t0 > 0.0) & (t0 < np.pi)
     if np.any(edge):
-        slope = _dV_dtheta(top, t0[edge], D[edge], lam[edge])
+        slope = dV_dtheta(top, t0[edge], D[edge], lam[edge])
         idx = np.flatnonzero(edge)
         for h in (1e-8, 1e-6, 1e-4, 1e-2):
             cand = np.clip(t0[idx] - np.sign(slope) * h, 0.0, np.pi)
