@@ -352,6 +352,12 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
         i = np.flatnonzero(np.atleast_1d(below))[0]
         raise ValueError(f"no motion has these integrals: E = {np.atleast_1d(E)[i]:.12g} J is below the "
                          f"minimal surface, E_min = {np.atleast_1d(E_min)[i]:.12g} J")
+    return _classify(top, D, lam, E, E_min, th_min, rtol, shape)
+
+
+def _classify(top, D, lam, E, E_min, th_min, rtol, shape):
+    """:func:`classify` on flat arrays of triples on or above their minimal surface (E_min, th_min)."""
+    scale = np.maximum(np.abs(E_min), top.mgR)
     on_surface = E <= E_min + rtol * scale
     kind = np.empty(D.shape, dtype=object)
     at = np.full(D.shape, "", dtype=object)
@@ -652,12 +658,14 @@ def kind_map(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> NDA
     here but code 0, so that a whole (D, λ) plane at fixed E can be mapped.
     """
     D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
-    E_min, _ = minimal_surface(top, D, lam)
+    E_min, th_min = (np.asarray(x) for x in minimal_surface(top, D, lam))
     scale = np.maximum(np.abs(E_min), top.mgR)
     ok = E >= E_min - 1e-9 * scale
     codes = np.zeros(D.shape, dtype=int)
     if np.any(ok):
-        c = classify(top, D[ok], lam[ok], np.maximum(E[ok], E_min[ok]))
+        # the surface is already known here: classify the admissible triples without recomputing it
+        c = _classify(top, D[ok], lam[ok], np.maximum(E[ok], E_min[ok]), E_min[ok], th_min[ok], 1e-9,
+                      (int(ok.sum()),))
         k = np.asarray(c.kind, dtype=object)
         at = np.asarray(c.at, dtype=object)
         out = np.select([k == "precession", k == "waves", k == "cusps", (k == "loops") & (at == "theta1"),

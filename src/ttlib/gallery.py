@@ -138,7 +138,7 @@ class Realisation:
 def _phi_dot(top, theta, D, lam):
     if theta in (0.0, np.pi):
         return 0.0
-    return float(A._phi_dot_numerator(top, theta, D, lam) / (top.I1 * np.sin(theta) ** 2))
+    return float(S.rates(top, theta, D, lam)[1])
 
 
 def realise(top: "TippeTop", D: float, lam: float, E: float, *, periods: float = 2.0,
