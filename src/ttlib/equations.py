@@ -15,14 +15,14 @@ Two formulations of the same dynamics:
   :math:`M = \mathbb I + m(|a|^2\mathbb 1 - a a^{\mathsf T})` (positive definite) and
   :math:`b = m g\,a\times\hat z - m\,a\times(\omega\times\dot a) - (I_3-I_1)(\omega\cdot\hat 3)\,\omega\times\hat 3`;
 
-* the **coordinate form** (the paper's equations (theequations)), singular at
+* the **coordinate form** (the paper's equations (2.2), label ``theequations``), singular at
   :math:`\theta = 0, \pi` because of the Euler angles.  The formulas below were
   derived from the vector form in :func:`ttlib.symbolic.euler_accelerations`;
   they agree with the paper's printed ones (checked symbolically in the tests).
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -45,18 +45,51 @@ def _contact_vector(top: "TippeTop", e3: NDArray) -> NDArray:
 def vector_accelerations(top: "TippeTop", y: ArrayLike) -> tuple[NDArray, NDArray]:
     r"""Angular acceleration and :math:`\dot{\hat 3}` from the vector equations.
 
+    Solves :math:`M\dot\omega = b` (module docstring) with
+    :math:`M = \mathbb I + m(|a|^2\mathbb 1 - a a^{\mathsf T})`,
+    :math:`b = m g\,a\times\hat z - m\,a\times(\omega\times\dot a)
+    - (I_3-I_1)(\omega\cdot\hat 3)\,\omega\times\hat 3`, and
+    :math:`\dot{\hat 3} = \omega\times\hat 3`.
+
     Parameters
     ----------
     top : TippeTop
+        The top's parameters.
     y : array_like, shape (6,) or (6, k)
-        Vector state ``(omega, e3)``.
+        Vector state(s) ``(omega_x, omega_y, omega_z, e3_x, e3_y, e3_z)``
+        [rad/s, -]; ``e3`` a unit vector.
 
     Returns
     -------
     omega_dot : ndarray, shape (3,) or (3, k)
-        [rad/s²]
+        :math:`\dot\omega` [rad/s²].
     e3_dot : ndarray, shape (3,) or (3, k)
-        [1/s]
+        :math:`\dot{\hat 3}` [1/s].
+
+    Raises
+    ------
+    ValueError
+        If ``y`` does not have 6 components along its first axis or has
+        non-finite entries.
+
+    See Also
+    --------
+    vector_rhs : The same, concatenated as an ODE right-hand side.
+
+    Examples
+    --------
+    A vertical spin is an equilibrium, and a batch gives the column-wise
+    results:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> w_dot, e3_dot = vector_accelerations(DEFAULT_TOP, [0, 0, 100.0, 0, 0, 1])
+    >>> bool(np.all(w_dot == 0) and np.all(e3_dot == 0))
+    True
+    >>> Y = np.array([[0.3, 0.0], [-1.0, 2.0], [20.0, 50.0], [0.6, 0.0], [0.0, 0.28], [0.8, -0.96]])
+    >>> batch = vector_accelerations(DEFAULT_TOP, Y)[0]
+    >>> bool(np.allclose(batch[:, 1], vector_accelerations(DEFAULT_TOP, Y[:, 1])[0]))
+    True
     """
     arr = as_state(y, 6)
     omega, e3 = arr[:3], arr[3:]
@@ -84,9 +117,16 @@ def vector_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
 
     Regular for every orientation, :math:`\theta = 0, \pi` included.
 
+    .. math::
+
+       \dot\omega = M^{-1}b,\qquad \dot{\hat 3} = \omega\times\hat 3
+
+    (see :func:`vector_accelerations` and the module docstring).
+
     Parameters
     ----------
     top : TippeTop
+        The top's parameters.
     t : float
         Time [s] (unused: the system is autonomous).
     y : array_like, shape (6,) or (6, k)
@@ -95,7 +135,33 @@ def vector_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
     Returns
     -------
     ndarray, shape like ``y``
-        ``(d omega/dt, d e3/dt)``.
+        ``(d omega/dt, d e3/dt)`` [rad/s², 1/s].
+
+    Raises
+    ------
+    ValueError
+        If ``y`` does not have 6 components along its first axis or has
+        non-finite entries.
+
+    See Also
+    --------
+    euler_rhs : The coordinate form of the same equations.
+    ttlib.simulation.simulate : Integrates these equations.
+
+    Examples
+    --------
+    Away from the poles it agrees with the coordinate form: the rates of
+    θ, φ, ω3 follow from :math:`\dot\omega, \dot{\hat 3}`.
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> y = np.array([0.7, 0.0, 0.0, 1.5, 3.0, 60.0])
+    >>> dx = vector_rhs(DEFAULT_TOP, 0.0, euler_to_vector(y))
+    >>> omega, e3 = euler_to_vector(y)[:3], euler_to_vector(y)[3:]
+    >>> omega3_dot = dx[:3] @ e3 + omega @ dx[3:]
+    >>> bool(np.isclose(omega3_dot, euler_rhs(DEFAULT_TOP, 0.0, y)[5]))
+    True
     """
     omega_dot, e3dot = vector_accelerations(top, y)
     return np.concatenate([omega_dot, e3dot])
@@ -111,13 +177,34 @@ def contact_force(top: "TippeTop", y: ArrayLike) -> NDArray:
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     y : array_like, shape (6,) or (6, k)
-        Vector state.
+        Vector state(s) ``(omega, e3)`` [rad/s, -].
 
     Returns
     -------
     ndarray, shape (3,) or (3, k)
-        [N]
+        :math:`F` in inertial components [N].
+
+    Raises
+    ------
+    ValueError
+        If ``y`` does not have 6 components along its first axis or has
+        non-finite entries.
+
+    See Also
+    --------
+    ttlib.friction.friction_need : The force along whole motions.
+
+    Examples
+    --------
+    On a vertical spin the plane carries the weight and nothing else:
+
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> F = contact_force(DEFAULT_TOP, [0.0, 0.0, 100.0, 0.0, 0.0, 1.0])
+    >>> [round(float(f), 9) for f in F], round(DEFAULT_TOP.m * DEFAULT_TOP.g, 9)
+    ([0.0, 0.0, 0.1962], 0.1962)
     """
     arr = as_state(y, 6)
     omega, e3 = arr[:3], arr[3:]
@@ -147,19 +234,46 @@ def euler_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
+    t : float
+        Time [s] (unused: the system is autonomous).
     y : array_like, shape (6,) or (6, k)
-        ``(theta, phi, psi, theta_dot, phi_dot, omega3)``.
+        Euler state(s) ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad, rad, rad/s, rad/s, rad/s].
 
     Returns
     -------
     ndarray, shape like ``y``
-        ``(theta_dot, phi_dot, psi_dot, theta_ddot, phi_ddot, omega3_dot)``.
+        ``(theta_dot, phi_dot, psi_dot, theta_ddot, phi_ddot, omega3_dot)``
+        [rad/s, rad/s, rad/s, rad/s², rad/s², rad/s²].
 
     Raises
     ------
     ValueError
-        At :math:`\theta = 0` or :math:`\pi` (``|sin theta| < 1e-12``), where
-        the coordinate equations are singular; use :func:`vector_rhs` there.
+        If ``y`` does not have 6 components along its first axis or has
+        non-finite entries; at :math:`\theta = 0` or :math:`\pi`
+        (``|sin theta| < 1e-12``), where the coordinate equations are
+        singular; use :func:`vector_rhs` there.
+
+    See Also
+    --------
+    vector_rhs : The regular vector form.
+    ttlib.symbolic.euler_accelerations : The symbolic derivation of these formulas.
+
+    Examples
+    --------
+    Without spin or nutation the top falls like a pendulum:
+    :math:`\ddot\theta = -mgR\alpha\sin\theta/(I_1 + mR^2(A^2+\sin^2\theta))`.
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> th = 0.5
+    >>> thdd = euler_rhs(top, 0.0, [th, 0, 0, 0, 0, 0])[3]
+    >>> A = top.alpha - np.cos(th)
+    >>> closed = -top.mgR * top.alpha * np.sin(th) / (top.I1 + top.m * top.R**2 * (A**2 + np.sin(th)**2))
+    >>> bool(np.isclose(thdd, closed, rtol=1e-14))
+    True
     """
     th, _, _, thd, phd, w3 = as_state(y, 6)
     require_off_pole(th)
@@ -177,7 +291,7 @@ def euler_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
     return np.stack([thd, phd, psid, thdd, phdd, w3d])
 
 
-def rolling_kernel(top: "TippeTop"):
+def rolling_kernel(top: "TippeTop") -> Callable[[Sequence[float]], list[float]]:
     r"""A fast scalar right-hand side for the integrators.
 
     Returns a function ``f(x) -> list`` of plain floats, for the state
@@ -189,6 +303,33 @@ def rolling_kernel(top: "TippeTop"):
     tested against it; it exists only because the solver calls it
     :math:`10^4`–:math:`10^6` times and numpy's per-call overhead dominates
     for 3-vectors.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters (read once, when the kernel is made).
+
+    Returns
+    -------
+    callable
+        ``f(x)``: ``x`` a sequence of at least 9 floats ``(omega [rad/s],
+        e3 [-], b1 [-], ...)`` (further entries, e.g. the position, are
+        ignored); returns a list of 11 floats ``(omega_dot [rad/s²],
+        e3_dot [1/s], b1_dot [1/s], v_x, v_y [m/s])``.  No validation.
+
+    See Also
+    --------
+    vector_accelerations : The vectorised reference.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> from ttlib.kinematics import orientation_state
+    >>> x = orientation_state([0.7, 0.3, 1.1, 0.5, 2.0, 40.0])
+    >>> fast = np.array(rolling_kernel(DEFAULT_TOP)(x))
+    >>> bool(np.allclose(fast[:6], vector_rhs(DEFAULT_TOP, 0.0, x[:6]), rtol=1e-12))
+    True
     """
     m, R, al, I1, I3, grav = top.m, top.R, top.alpha, top.I1, top.I3, top.g
     dI = I3 - I1
