@@ -15,7 +15,7 @@ Two formulations of the same dynamics:
   :math:`M = \mathbb I + m(|a|^2\mathbb 1 - a a^{\mathsf T})` (positive definite) and
   :math:`b = m g\,a\times\hat z - m\,a\times(\omega\times\dot a) - (I_3-I_1)(\omega\cdot\hat 3)\,\omega\times\hat 3`;
 
-* the **coordinate form** (the paper's equations (2.2), label ``theequations``), singular at
+* the **coordinate form** (the paper's coordinate equations of Section 3, ``eq:theequations`` in its LaTeX source), singular at
   :math:`\theta = 0, \pi` because of the Euler angles.  The formulas below were
   derived from the vector form in :func:`ttlib.symbolic.euler_accelerations`;
   they agree with the paper's printed ones (checked symbolically in the tests).
