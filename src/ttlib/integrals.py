@@ -32,25 +32,92 @@ __all__ = ["routh_d", "integrals", "vector_integrals"]
 
 
 def routh_d(top: "TippeTop", z: ArrayLike) -> NDArray:
-    r""":math:`d(z) = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`, dimensionless, vectorised over ``z``."""
+    r"""The factor :math:`d(z)` under the square root of Routh's integral.
+
+    .. math:: d(z) = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2),
+
+    positive on :math:`-1 \le z \le 1`; :math:`D = I_3\omega_3\sqrt{d(\cos\theta)}`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters (α, β, γ are used).
+    z : array_like
+        :math:`z = \cos\theta` [-], any shape.
+
+    Returns
+    -------
+    ndarray, shape of ``z``
+        :math:`d(z)` [-].
+
+    Examples
+    --------
+    At the poles :math:`d(\pm1) = \gamma + \beta(\alpha\mp1)^2`:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> d = routh_d(top, [1.0, -1.0])
+    >>> [round(float(x), 12) for x in d]
+    [2.165, 5.165]
+    >>> [round(top.gamma + top.beta * (top.alpha - z) ** 2, 12) for z in (1.0, -1.0)]
+    [2.165, 5.165]
+    """
     z = np.asarray(z, dtype=float)
     return top.gamma + top.beta * (top.alpha - z) ** 2 + top.beta * top.gamma * (1.0 - z**2)
 
 
 def integrals(top: "TippeTop", theta: ArrayLike, theta_dot: ArrayLike, phi_dot: ArrayLike,
               omega3: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
-    r"""Routh's D, Jellett's λ and the energy E from Euler-angle variables.
+    r"""Compute Routh's D, Jellett's λ and the energy E from Euler-angle variables.
+
+    .. math::
+
+       D = I_3\omega_3\sqrt{d(\cos\theta)},\qquad
+       \lambda = I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3,
+
+    and E is the kinetic energy of the rolling sphere plus
+    :math:`mgR(1-\alpha\cos\theta)` (module docstring).  Valid at the poles
+    too, where φ̇ is multiplied by :math:`\sin^2\theta = 0`.
 
     Parameters
     ----------
     top : TippeTop
-    theta, theta_dot, phi_dot, omega3 : array_like
-        [rad, rad/s, rad/s, rad/s], broadcast together.
+        The top's parameters.
+    theta : array_like
+        Inclination θ [rad].
+    theta_dot : array_like
+        Nutation rate θ̇ [rad/s].
+    phi_dot : array_like
+        Precession rate φ̇ [rad/s].
+    omega3 : array_like
+        Spin :math:`\omega_3 = \omega\cdot\hat 3` [rad/s]; all four
+        broadcast together.
 
     Returns
     -------
-    D, lam, E : ndarray
-        [kg m²/s, kg m²/s, J], with the broadcast shape of the inputs.
+    D : ndarray
+        Routh's integral [kg m²/s], the broadcast shape of the inputs.
+    lam : ndarray
+        Jellett's integral λ [kg m²/s].
+    E : ndarray
+        Energy [J]; its potential part is :math:`mg` times the height
+        :math:`R(1-\alpha\cos\theta)` of the centre of mass above the plane.
+
+    See Also
+    --------
+    vector_integrals : The same from a vector state.
+
+    Examples
+    --------
+    A vertical spin at θ = 0 has :math:`D/\lambda = -\sqrt{d(1)}/(\alpha-1)`
+    and :math:`E = \tfrac12 I_3\omega_3^2 + mgR(1-\alpha)`:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> D, lam, E = integrals(top, 0.0, 0.0, 0.0, 100.0)
+    >>> bool(np.isclose(D / lam, -np.sqrt(routh_d(top, 1.0)) / (top.alpha - 1.0)))
+    True
+    >>> bool(np.isclose(E, 0.5 * top.I3 * 100.0**2 + top.mgR * (1 - top.alpha)))
+    True
     """
     th, thd, phd, w3 = np.broadcast_arrays(*(np.asarray(v, dtype=float)
                                              for v in (theta, theta_dot, phi_dot, omega3)))
@@ -70,19 +137,58 @@ def vector_integrals(top: "TippeTop", y: ArrayLike,
                      com_velocity: ArrayLike | None = None) -> tuple[NDArray, NDArray, NDArray]:
     r"""D, λ and E from a vector state, with the vector formulas of Proposition 2.
 
-    Regular at the poles.
+    .. math::
+
+       D = (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2
+           + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2},\qquad
+       \lambda = -\frac{L\cdot a}{R},\\
+       E = \tfrac12 m |v_{CM}|^2 + \tfrac12\omega\cdot L + mgR(1-\alpha\,\hat z\cdot\hat 3),
+
+    with :math:`L = I_1\omega + (I_3-I_1)(\omega\cdot\hat 3)\hat 3` and
+    :math:`a = R(\alpha\hat 3 - \hat z)`.  Regular at the poles.
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     y : array_like, shape (6,) or (6, k)
-        ``(omega, e3)``.
+        Vector state(s) ``(omega_x, omega_y, omega_z, e3_x, e3_y, e3_z)``
+        [rad/s, -].
     com_velocity : array_like, shape (3,) or (3, k), optional
         Velocity of the centre of mass [m/s] for the kinetic energy.  Default:
         the rolling value :math:`-\omega\times a`.  Give it for a sliding top.
 
     Returns
     -------
-    D, lam, E : ndarray, shape () or (k,)
+    D : ndarray, shape () or (k,)
+        Routh's integral [kg m²/s].
+    lam : ndarray, shape () or (k,)
+        Jellett's integral [kg m²/s].
+    E : ndarray, shape () or (k,)
+        Energy [J].
+
+    Raises
+    ------
+    ValueError
+        If ``y`` does not have 6 components along its first axis or has
+        non-finite entries.
+
+    See Also
+    --------
+    integrals : The coordinate formulas.
+
+    Examples
+    --------
+    The vector and the coordinate formulas agree:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> y = [0.9, 0.4, 0.0, 1.2, -3.0, 70.0]
+    >>> vec = vector_integrals(top, euler_to_vector(y))
+    >>> coord = integrals(top, y[0], y[3], y[4], y[5])
+    >>> bool(np.allclose(vec, coord, rtol=1e-13, atol=0))
+    True
     """
     arr = as_state(y, 6)
     omega, e3 = arr[:3], arr[3:]
