@@ -46,21 +46,115 @@ def _eps(eps: float) -> float:
 
 
 def shrunk_top(top: TippeTop, eps: float) -> TippeTop:
-    r"""The top with :math:`R\to\varepsilon R`, :math:`g\to g/\varepsilon` (β scales as ε², αmgR is kept)."""
+    r"""The top of the small-sphere limit: :math:`R\to\varepsilon R`, :math:`g\to g/\varepsilon`.
+
+    m, I1, I3 and α are kept, so :math:`\beta = mR^2/I_3` scales as
+    :math:`\varepsilon^2` while :math:`\alpha mgR` is unchanged.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top to scale.
+    eps : float
+        Scale factor ε [-], positive.
+
+    Returns
+    -------
+    TippeTop
+        The scaled top.
+
+    Raises
+    ------
+    ValueError
+        If ``eps`` is not a positive finite number.
+
+    See Also
+    --------
+    lagrange_counterpart : The Lagrange top it tends to as ε → 0.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> small = shrunk_top(top, 0.1)
+    >>> round(small.beta / top.beta, 12), round(small.alpha * small.mgR / (top.alpha * top.mgR), 12)
+    (0.01, 1.0)
+    """
     eps = _eps(eps)
     return TippeTop(m=top.m, R=eps * top.R, alpha=top.alpha, I1=top.I1, I3=top.I3, g=top.g / eps)
 
 
 def lagrange_counterpart(top: TippeTop) -> LagrangeTop:
-    r"""The Lagrange top of the small-sphere limit: :math:`I_1, I_3`, :math:`Mgl = -\alpha mgR`."""
+    r"""The Lagrange top of the small-sphere limit.
+
+    It has the rolling top's :math:`I_1, I_3` and :math:`Mgl = -\alpha mgR`
+    (a hanging top: the centre of mass lies below the fixed point).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The rolling top.
+
+    Returns
+    -------
+    LagrangeTop
+        ``LagrangeTop(I1=top.I1, I3=top.I3, Mgl=-top.alpha * top.mgR)``;
+        Mgl in J.
+
+    See Also
+    --------
+    shrunk_top : The scaling that tends to it.
+    lagrange_integrals : The map of the integrals.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lt = lagrange_counterpart(top)
+    >>> lt.I1 == top.I1, round(lt.Mgl, 12)
+    (True, -0.0011772)
+    """
     return LagrangeTop(I1=top.I1, I3=top.I3, Mgl=-top.alpha * top.mgR)
 
 
 def lagrange_integrals(top: TippeTop, D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
     r"""Map (D, λ, E) to the Lagrange top's (L3, Lz, E_LT) of the small-sphere limit.
 
-    :math:`L_3 = D/\sqrt\gamma`, :math:`L_z = \lambda + \alpha D/\sqrt\gamma`, :math:`E_{LT} = E - mgR`;
+    .. math:: L_3 = D/\sqrt\gamma,\qquad L_z = \lambda + \alpha D/\sqrt\gamma,\qquad E_{LT} = E - mgR;
+
     exact in the limit β → 0.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The rolling top.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J]; all three broadcast together.
+
+    Returns
+    -------
+    L3 : ndarray
+        Angular momentum about the symmetry axis [kg m²/s].
+    Lz : ndarray
+        Angular momentum about the vertical [kg m²/s].
+    E_LT : ndarray
+        Energy of the Lagrange top [J].
+
+    See Also
+    --------
+    lagrange_counterpart : The Lagrange top itself.
+
+    Examples
+    --------
+    For a vertical spin at θ = 0 both momenta tend to :math:`I_3\omega_3`
+    (:math:`d(1) = \gamma + O(\beta)`):
+
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> from ttlib.integrals import integrals
+    >>> top = shrunk_top(DEFAULT_TOP, 1e-4)
+    >>> L3, Lz, _ = lagrange_integrals(top, *integrals(top, 0.0, 0.0, 0.0, 100.0))
+    >>> round(float(L3 / (top.I3 * 100.0)), 6), round(float(Lz / (top.I3 * 100.0)), 6)
+    (1.0, 1.0)
     """
     D, lam, E = (np.asarray(x, dtype=float) for x in (D, lam, E))
     L3 = D / np.sqrt(top.gamma)
@@ -68,13 +162,71 @@ def lagrange_integrals(top: TippeTop, D: ArrayLike, lam: ArrayLike, E: ArrayLike
 
 
 def peg_top(top: TippeTop, eps: float) -> TippeTop:
-    r"""The top with :math:`R\to\varepsilon R`, :math:`\alpha\to\alpha/\varepsilon` (l = αR and g kept)."""
+    r"""The top of the peg limit: :math:`R\to\varepsilon R`, :math:`\alpha\to\alpha/\varepsilon`.
+
+    :math:`l = \alpha R`, m, I1, I3 and g are kept: the ball shrinks to a
+    point at distance l from the centre of mass.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top to scale.
+    eps : float
+        Scale factor ε [-], positive.
+
+    Returns
+    -------
+    TippeTop
+        The scaled top (α > 1 for small ε, which :class:`TippeTop` allows).
+
+    Raises
+    ------
+    ValueError
+        If ``eps`` is not a positive finite number.
+
+    See Also
+    --------
+    peg_counterpart : The Lagrange top it tends to as ε → 0.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> peg = peg_top(top, 0.01)
+    >>> round(peg.alpha * peg.R, 12) == round(top.alpha * top.R, 12), round(peg.alpha, 9)
+    (True, 30.0)
+    """
     eps = _eps(eps)
     return TippeTop(m=top.m, R=eps * top.R, alpha=top.alpha / eps, I1=top.I1, I3=top.I3, g=top.g)
 
 
 def peg_counterpart(top: TippeTop) -> LagrangeTop:
-    r"""The Lagrange top of the peg limit: :math:`I_1 + ml^2`, :math:`I_3`, :math:`Mgl = -mgl`, :math:`l = \alpha R`."""
+    r"""The Lagrange top of the peg limit.
+
+    With :math:`l = \alpha R`: moments :math:`I_1 + ml^2` (about the pivot,
+    Steiner) and :math:`I_3`, and :math:`Mgl = -mgl`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The rolling top.
+
+    Returns
+    -------
+    LagrangeTop
+        The limiting (hanging) Lagrange top; I1, I3 in kg m², Mgl in J.
+
+    See Also
+    --------
+    peg_top : The scaling that tends to it.
+    peg_integrals : The map of the integrals.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lt = peg_counterpart(top)
+    >>> round(lt.I1 - top.I1, 15) == round(top.m * (top.alpha * top.R) ** 2, 15), round(lt.Mgl, 9)
+    (True, -0.0011772)
+    """
     l = top.alpha * top.R
     return LagrangeTop(I1=top.I1 + top.m * l**2, I3=top.I3, Mgl=-top.m * top.g * l)
 
@@ -88,6 +240,40 @@ def peg_integrals(top: TippeTop, D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> 
     (:math:`R\lambda = -L\cdot a \to -lL_3`: Jellett's integral degenerates
     into the spin, and :math:`L_z` is its first-order correction; derived in
     the book's chapter 5.)
+
+    Parameters
+    ----------
+    top : TippeTop
+        The rolling top.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J]; all three broadcast together.
+
+    Returns
+    -------
+    L3 : ndarray
+        Angular momentum about the symmetry axis [kg m²/s].
+    Lz : ndarray
+        Angular momentum about the vertical [kg m²/s].
+    E_LT : ndarray
+        Energy of the Lagrange top [J].
+
+    See Also
+    --------
+    peg_counterpart : The Lagrange top itself.
+
+    Examples
+    --------
+    A vertical spin at θ = 0 of a thin peg: both momenta tend to
+    :math:`I_3\omega_3`.
+
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> from ttlib.integrals import integrals
+    >>> top = peg_top(DEFAULT_TOP, 1e-6)
+    >>> L3, Lz, _ = peg_integrals(top, *integrals(top, 0.0, 0.0, 0.0, 100.0))
+    >>> round(float(L3 / (top.I3 * 100.0)), 5), round(float(Lz / (top.I3 * 100.0)), 5)
+    (1.0, 1.0)
     """
     D, lam, E = (np.asarray(x, dtype=float) for x in (D, lam, E))
     l = top.alpha * top.R
@@ -98,7 +284,33 @@ def peg_integrals(top: TippeTop, D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> 
 
 
 def convergence_order(h: ArrayLike, err: ArrayLike) -> float:
-    r"""Observed order p of err ≈ C h^p: the least-squares slope of log err against log h."""
+    r"""Observed order p of :math:`\mathrm{err} \approx C h^p`.
+
+    The least-squares slope of :math:`\log\mathrm{err}` against :math:`\log h`.
+
+    Parameters
+    ----------
+    h : array_like, shape (K,)
+        Positive step sizes or small parameters (any unit).
+    err : array_like, shape (K,)
+        Positive errors (any unit).
+
+    Returns
+    -------
+    float
+        The slope p [-].
+
+    Raises
+    ------
+    ValueError
+        If ``h`` and ``err`` are not 1-D arrays of the same length at least
+        2, or have non-positive entries.
+
+    Examples
+    --------
+    >>> round(convergence_order([0.1, 0.05, 0.025], [3e-2, 7.5e-3, 1.875e-3]), 12)
+    2.0
+    """
     h = np.asarray(h, dtype=float)
     err = np.asarray(err, dtype=float)
     if h.shape != err.shape or h.ndim != 1 or h.size < 2:
@@ -110,19 +322,43 @@ def convergence_order(h: ArrayLike, err: ArrayLike) -> float:
 
 def limit_errors(top: TippeTop, y0: ArrayLike, t: ArrayLike, eps: ArrayLike,
                  kind: str = "small-sphere") -> tuple[NDArray, NDArray]:
-    r"""Largest deviation of the rolling top from its Lagrange limit, for a sequence of ε.
+    r"""Compute the largest deviation of the rolling top from its Lagrange limit, for a sequence of ε.
 
     For each ε the scaled rolling top (:func:`shrunk_top` or :func:`peg_top`) is
     simulated from the Euler state ``y0`` over the times ``t`` and compared with
     the exact solution of the limiting Lagrange top: the error is the largest
     of :math:`|\Delta\theta|`, :math:`|\Delta\varphi|`, :math:`|\Delta\psi|` [rad].
 
+    Parameters
+    ----------
+    top : TippeTop
+        The unscaled rolling top.
+    y0 : array_like, shape (6,)
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
+    t : array_like, shape (N,)
+        Strictly increasing times [s], starting at 0.
+    eps : array_like, shape (K,)
+        Scale factors ε [-], positive (a scalar is taken as one).
+    kind : {"small-sphere", "peg"}, optional
+        Which limit; default ``"small-sphere"``.
+
     Returns
     -------
-    h : ndarray
-        β of each scaled top (small-sphere limit) or its R [m] (peg limit).
-    err : ndarray
+    h : ndarray, shape (K,)
+        The β of each scaled top (small-sphere limit) [-] or its R [m] (peg limit).
+    err : ndarray, shape (K,)
         The errors [rad].
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is not one of the two limits, an ``eps`` is not positive
+        and finite, or ``y0``/``t`` are malformed (from the simulation).
+
+    See Also
+    --------
+    convergence_order : The order of the errors in h.
     """
     if kind == "small-sphere":
         scale, counterpart, h_of = shrunk_top, lagrange_counterpart(top), (lambda tt: tt.beta)
