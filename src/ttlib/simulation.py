@@ -15,7 +15,7 @@ integration is regular at :math:`\theta = 0, \pi`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,6 +26,8 @@ from .integrals import vector_integrals
 from .kinematics import as_initial_state, euler_along_path, orientation_state
 
 if TYPE_CHECKING:  # pragma: no cover
+    from scipy.optimize import OptimizeResult
+
     from .top import TippeTop
 
 __all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve",
@@ -66,6 +68,21 @@ class Trajectory:
         The integrator's final message.
     nfev : int
         Number of right-hand-side evaluations the integrator needed.
+
+    See Also
+    --------
+    simulate : Makes a trajectory of the rolling top.
+    ttlib.sliding.SlidingTrajectory : The sliding top's trajectory.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.2, 21))
+    >>> traj.theta.shape, traj.omega.shape, traj.force.shape
+    ((21,), (21, 3), (21, 3))
+    >>> bool(np.allclose(traj.com[:, 2], top.R * (1 - top.alpha * traj.e3[:, 2])))
+    True
     """
 
     t: NDArray
@@ -88,7 +105,13 @@ class Trajectory:
 
     @property
     def contact_point(self) -> NDArray:
-        r"""Position of the contact point :math:`s + a` [m], shape (N, 3); its z is 0."""
+        r"""Position of the contact point :math:`s + a` [m], shape (N, 3); its z is 0.
+
+        Returns
+        -------
+        ndarray, shape (N, 3)
+            :math:`s + a` [m], :math:`a = R(\alpha\hat 3 - \hat z)`.
+        """
         return self.com + self._a
 
     @property
@@ -98,17 +121,35 @@ class Trajectory:
 
     @property
     def contact_velocity(self) -> NDArray:
-        r"""Velocity of the material point at the contact, :math:`v_{CM} + \omega\times a` [m/s], shape (N, 3)."""
+        r"""Velocity of the material point at the contact, :math:`v_{CM} + \omega\times a`.
+
+        Returns
+        -------
+        ndarray, shape (N, 3)
+            [m/s]; zero to rounding for a rolling motion.
+        """
         return self.com_velocity + np.cross(self.omega, self._a)
 
     @property
     def normal_force(self) -> NDArray:
-        """Vertical component of the contact force [N], shape (N,)."""
+        """Vertical component of the contact force, the normal force.
+
+        Returns
+        -------
+        ndarray, shape (N,)
+            :math:`F_z` [N].
+        """
         return self.force[:, 2]
 
     @property
     def tangential_force(self) -> NDArray:
-        """Horizontal part of the contact force [N], shape (N, 2)."""
+        """Horizontal part of the contact force, the friction.
+
+        Returns
+        -------
+        ndarray, shape (N, 2)
+            :math:`(F_x, F_y)` [N].
+        """
         return self.force[:, :2]
 
     def relative_drift(self) -> dict[str, NDArray]:
@@ -122,7 +163,17 @@ class Trajectory:
         Returns
         -------
         dict
-            ``{"D": ..., "lam": ..., "E": ...}``, arrays of shape (N,).
+            ``{"D": ..., "lam": ..., "E": ...}``, arrays of shape (N,) [-].
+
+        Examples
+        --------
+        The integrals are conserved to the integration tolerance:
+
+        >>> import numpy as np
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.2, 21))
+        >>> all(bool(v.max() < 1e-12) for v in traj.relative_drift().values())
+        True
         """
         scale = max(abs(self.D[0]), abs(self.lam[0]), self._I3 * np.abs(self.omega[0]).max())
         if scale == 0.0:
@@ -132,7 +183,14 @@ class Trajectory:
                 "E": np.abs(self.E - self.E[0]) / abs(self.E[0])}
 
     def nutation_count(self) -> int:
-        r"""Number of complete nutation periods seen: the number of local maxima of θ(t) minus one (≥ 0)."""
+        r"""Count the complete nutation periods seen in the samples.
+
+        Returns
+        -------
+        int
+            The number of interior local maxima of the sampled θ(t) minus
+            one, at least 0.
+        """
         d = np.diff(self.theta)
         return max(int(np.sum((d[:-1] > 0) & (d[1:] <= 0))) - 1, 0)
 
@@ -146,7 +204,8 @@ class Trajectory:
         Returns
         -------
         ndarray, shape (N, 3)
-            [m/s]
+            :math:`v_A` [m/s]; small (of the order of the sampling error)
+            for a rolling motion.
         """
         v = np.gradient(self.com, self.t, axis=0, edge_order=2)
         return v + np.cross(self.omega, self._a)
@@ -158,7 +217,33 @@ class Trajectory:
 
 
 def check_times(t_eval: ArrayLike) -> NDArray:
-    """Validate the output times: a finite, strictly increasing 1-D array of at least 2 values."""
+    """Validate the output times: a finite, strictly increasing 1-D array of at least 2 values.
+
+    Parameters
+    ----------
+    t_eval : array_like, shape (N,)
+        Output times [s].
+
+    Returns
+    -------
+    ndarray, shape (N,)
+        ``t_eval`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        If ``t_eval`` is not 1-D with at least 2 entries, has non-finite
+        entries, or is not strictly increasing.
+
+    Examples
+    --------
+    >>> check_times([0.0, 0.5, 1.0]).tolist()
+    [0.0, 0.5, 1.0]
+    >>> check_times([0.0, 1.0, 1.0])
+    Traceback (most recent call last):
+    ...
+    ValueError: t_eval must be strictly increasing
+    """
     t = np.asarray(t_eval, dtype=float)
     if t.ndim != 1 or t.size < 2:
         raise ValueError(f"t_eval must be a 1-D array of at least 2 times, got shape {t.shape}")
@@ -169,12 +254,57 @@ def check_times(t_eval: ArrayLike) -> NDArray:
     return t
 
 
-def solve(rhs, y0: NDArray, t: NDArray, rtol: float, atol: float, max_step: float,
-          events=None):
-    """Run DOP853 from ``t[0]`` to ``t[-1]`` with dense output; raise ``RuntimeError`` on failure.
+def solve(rhs: Callable[[float, NDArray], ArrayLike], y0: NDArray, t: NDArray, rtol: float,
+          atol: float, max_step: float,
+          events: Sequence[Callable[[float, NDArray], float]] | None = None
+          ) -> tuple["OptimizeResult", NDArray, NDArray]:
+    r"""Run DOP853 from ``t[0]`` to ``t[-1]`` with dense output.
 
-    Returns the ``OdeResult`` and the sample times: the union of ``t`` and the
-    solver's own steps (fine enough to unwrap the angles).
+    The common driver of :func:`simulate` and
+    :func:`ttlib.sliding.simulate_sliding`.
+
+    Parameters
+    ----------
+    rhs : callable
+        ``rhs(t, x)``, the right-hand side of the ODE.
+    y0 : ndarray, shape (n,)
+        Initial state.
+    t : ndarray, shape (N,)
+        Strictly increasing output times [s] (see :func:`check_times`).
+    rtol, atol : float
+        Relative and absolute tolerances, positive.
+    max_step : float
+        Largest step [s] (``numpy.inf`` for none).
+    events : sequence of callables, optional
+        Event functions of ``scipy.integrate.solve_ivp`` (terminal events
+        stop the integration early).
+
+    Returns
+    -------
+    sol : OdeResult
+        The result of ``solve_ivp`` with its dense output ``sol.sol``.
+    t_out : ndarray, shape (M,)
+        The times of ``t`` up to where the integration ended, M ≤ N [s].
+    fine : ndarray
+        The union of ``t_out`` and the solver's own steps [s], fine enough
+        to unwrap the angles.
+
+    Raises
+    ------
+    ValueError
+        If ``rtol`` or ``atol`` is not a positive finite number.
+    RuntimeError
+        If the solver fails.
+
+    Examples
+    --------
+    The exponential :math:`\dot x = -x`:
+
+    >>> import numpy as np
+    >>> sol, t_out, fine = solve(lambda t, x: -x, np.array([1.0]), np.array([0.0, 1.0]),
+    ...                          1e-12, 1e-12, np.inf)
+    >>> bool(np.isclose(sol.sol(1.0)[0], np.exp(-1.0), rtol=1e-10)), t_out.tolist()
+    (True, [0.0, 1.0])
     """
     for name, tol in (("rtol", rtol), ("atol", atol)):
         if not (np.isfinite(tol) and tol > 0):
@@ -193,9 +323,15 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
              atol: float = ATOL, max_step: float = np.inf) -> Trajectory:
     r"""Integrate a rolling motion from an Euler state.
 
+    The state :math:`(\omega, \hat 3, b_1, s_x, s_y)` is integrated with
+    :func:`ttlib.equations.rolling_kernel`, :math:`\dot b_1 = \omega\times b_1`
+    and :math:`\dot s = -\omega\times a`; the Euler angles are read from
+    :math:`(\hat 3, b_1)` (:func:`ttlib.kinematics.euler_along_path`).
+
     Parameters
     ----------
     top : TippeTop
+        The top's parameters.
     y0 : array_like, shape (6,)
         Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
         [rad, rad/s] at time ``t_eval[0]``.  It may lie at a pole
@@ -210,13 +346,39 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
     Returns
     -------
     Trajectory
+        The motion sampled at ``t_eval``; the centre of mass starts above the
+        origin, :math:`s(t_0) = (0, 0, R(1-\alpha\cos\theta_0))`.
 
     Raises
     ------
     ValueError
-        For a malformed state or time array.
+        If ``y0`` is not a finite state of shape (6,), ``t_eval`` is not a
+        finite strictly increasing 1-D array of at least 2 times, or
+        ``rtol``/``atol`` is not positive.
     RuntimeError
         If the solver fails.
+
+    See Also
+    --------
+    simulate_euler : The coordinate form, for comparison.
+    ttlib.sliding.simulate_sliding : The top that may slide.
+
+    Examples
+    --------
+    A vertical spin at θ = 0 stays one (it passes the pole where the
+    Euler-angle equations are singular):
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate(top, [0.0, 0.0, 0.0, 0.0, 0.0, 50.0], np.linspace(0.0, 0.1, 11))
+    >>> float(traj.theta.max()), round(float(traj.psi[-1]), 9)
+    (0.0, 5.0)
+
+    A nutation conserves E to the tolerance and rolls without slipping:
+
+    >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.2, 21))
+    >>> bool(np.ptp(traj.E) < 1e-14 * traj.E[0]), bool(np.abs(traj.contact_velocity).max() < 1e-12)
+    (True, True)
     """
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
@@ -231,12 +393,30 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
     return _rolling_trajectory(top, sol, t_out, fine)
 
 
-def sample_path(sol, t_out: NDArray, fine: NDArray) -> tuple[NDArray, dict[str, NDArray]]:
+def sample_path(sol: "OptimizeResult", t_out: NDArray, fine: NDArray) -> tuple[NDArray, dict[str, NDArray]]:
     """The integrated state at ``t_out`` and the Euler angles and rates there.
 
     The angles are unwrapped on the finer times ``fine`` (``t_out`` and the
     solver's steps, see :func:`solve`), which requires the state to start
     with ``(omega, e3, b1)``.
+
+    Parameters
+    ----------
+    sol : OdeResult
+        A result of :func:`solve` (with dense output); its state starts with
+        ``(omega [rad/s], e3, b1)``.
+    t_out : ndarray, shape (M,)
+        The output times [s], a subset of ``fine``.
+    fine : ndarray, shape (K,)
+        Increasing times [s] on which the angles are unwrapped.
+
+    Returns
+    -------
+    x : ndarray, shape (n, M)
+        The integrated state at ``t_out``.
+    angles : dict
+        ``theta, phi, psi`` [rad], ``theta_dot, phi_dot, omega3`` [rad/s],
+        each of shape (M,) (see :func:`ttlib.kinematics.euler_along_path`).
     """
     x_fine = sol.sol(fine)
     angles = euler_along_path(x_fine[:3], x_fine[3:6], x_fine[6:9])
@@ -265,13 +445,16 @@ class EulerSolution:
     Attributes
     ----------
     t : ndarray, shape (N,)
+        Output times reached [s] (fewer than requested if the solver gave up).
     y : ndarray, shape (6, N)
-        Euler states ``(theta, phi, psi, theta_dot, phi_dot, omega3)``.
+        Euler states ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
     nfev : int
         Number of right-hand-side evaluations the solver needed.
     success : bool
         False if the solver gave up (typically near a pole).
     message : str
+        The solver's final message.
     """
 
     t: NDArray
@@ -291,14 +474,42 @@ def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: f
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     y0 : array_like, shape (6,)
-        Initial Euler state, away from the poles.
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s], away from the poles.
     t_eval : array_like, shape (N,)
         Strictly increasing output times [s].
+    rtol, atol : float, optional
+        Tolerances of DOP853 (default 1e-13 each).
 
     Returns
     -------
     EulerSolution
+        The states at the times reached.
+
+    Raises
+    ------
+    ValueError
+        If ``y0`` is not a finite state of shape (6,) or ``t_eval`` is not a
+        finite strictly increasing 1-D array of at least 2 times.
+
+    See Also
+    --------
+    simulate : The regular vector form.
+
+    Examples
+    --------
+    Off the poles both forms give the same motion:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> t = np.linspace(0.0, 0.2, 21)
+    >>> y0 = [0.5, 0.0, 0.0, 0.0, 5.0, 30.0]
+    >>> sol = simulate_euler(top, y0, t)
+    >>> sol.success, bool(np.allclose(sol.y[0], simulate(top, y0, t).theta, atol=1e-10))
+    (True, True)
     """
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
@@ -318,17 +529,56 @@ def simulate_euler(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: f
 
 def axis_turning_times(top: "TippeTop", y0: ArrayLike, t_end: float, *, which: str = "min",
                        rtol: float = RTOL, atol: float = ATOL) -> NDArray:
-    r"""Times at which θ(t) has a local minimum (``which="min"``) or maximum, by the event finder.
+    r"""Find the times at which θ(t) has a local minimum (``which="min"``) or maximum.
 
     The event is :math:`\frac{d}{dt}\cos\theta = (\omega\times\hat 3)_z = 0`, crossed from
     above for a minimum of θ (``cos θ`` at a maximum) and from below for a
     maximum, found with ``solve_ivp``'s root finder on the DOP853 dense output:
     accurate to the integration tolerance, not to a sampling.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    y0 : array_like, shape (6,)
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s] at t = 0.
+    t_end : float
+        End of the integration [s].
+    which : {"min", "max"}, optional
+        Minima (default) or maxima of θ.
+    rtol, atol : float, optional
+        Tolerances of DOP853 (default 1e-13 each).
+
     Returns
     -------
-    ndarray
-        Event times in (0, t_end] [s].
+    ndarray, shape (K,)
+        Event times in [0, t_end] [s] (t = 0 included when the motion starts
+        at such a turning point).
+
+    Raises
+    ------
+    ValueError
+        If ``which`` is not ``"min"`` or ``"max"``, or ``y0`` is not a finite
+        state of shape (6,).
+    RuntimeError
+        If the solver fails.
+
+    Examples
+    --------
+    Started at its largest inclination, the nutation has its maxima of θ at
+    multiples of the period and its minima half-way between:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> y0 = [0.5, 0.0, 0.0, 0.0, 5.0, 30.0]
+    >>> t_max = axis_turning_times(top, y0, 0.5, which="max")
+    >>> t_min = axis_turning_times(top, y0, 0.5)
+    >>> T = np.diff(t_max)
+    >>> round(float(T[0]), 6), bool(np.allclose(T, T[0], rtol=1e-9))
+    (0.140525, True)
+    >>> bool(np.allclose(t_min[:3], t_max[:3] + T[0] / 2, rtol=1e-9))
+    True
     """
     if which not in ("min", "max"):
         raise ValueError(f"which must be 'min' or 'max', got {which!r}")
