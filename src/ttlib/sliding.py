@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from numbers import Real
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -43,7 +43,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding"]
 
 _Z = np.array([0.0, 0.0, 1.0])
-#: the integration stops when the contact condition's factor falls below this (it is 1 without friction)
+#: the integration stops when the contact condition's factor falls below this [-]
+#: (without friction the factor is 1 + m (a x z).I^-1(a x z) >= 1)
 SINGULAR_MARGIN = 1e-3
 
 
@@ -64,12 +65,28 @@ class SlidingTrajectory(Trajectory):
         Time at which the normal force reached zero (the integration stops
         there: the model does not describe a jumping top), else ``None``.
     contact_factor : ndarray, shape (N,)
-        The factor :math:`c = 1 + mR\alpha(p\times\hat 3)_z` of the contact condition
-        (1 without friction; see :func:`sliding_kernel`).
+        The factor :math:`c = 1 + mR\alpha(p\times\hat 3)_z` [-] of the contact
+        condition (without friction
+        :math:`c = 1 + m\,(a\times\hat z)\cdot\mathbb I^{-1}(a\times\hat z) \ge 1`;
+        see :func:`sliding_kernel`).
     singular_at : float or None
         Time at which the contact condition became singular (its factor fell
         to ``SINGULAR_MARGIN``; the friction law then leaves the normal force
         undetermined, Painlevé's paradox); the integration stops there.
+
+    See Also
+    --------
+    simulate_sliding : Makes a sliding trajectory.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3)
+    >>> traj.contact_lost_at, traj.singular_at, traj.sliding_velocity.shape
+    (None, None, (11, 3))
+    >>> bool(np.all(traj.contact_factor > 1.0))
+    True
     """
 
     sliding_velocity: NDArray = None  # type: ignore[assignment]
@@ -80,7 +97,13 @@ class SlidingTrajectory(Trajectory):
 
     @property
     def contact_velocity(self) -> NDArray:  # noqa: D401 - same meaning as the base class
-        """The sliding velocity :math:`v_A` [m/s], shape (N, 3)."""
+        """The sliding velocity :math:`v_A`, the velocity of the material point at the contact.
+
+        Returns
+        -------
+        ndarray, shape (N, 3)
+            :math:`v_A` [m/s], horizontal.
+        """
         return self.sliding_velocity
 
 
@@ -108,18 +131,44 @@ def _dynamics(top: "TippeTop", x: NDArray, mu: float):
 def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float) -> NDArray:
     r"""Right-hand side of the rolling-and-sliding equations.
 
+    :math:`\dot\omega = g_n p - q`, :math:`\dot{\hat 3} = \omega\times\hat 3`,
+    :math:`\dot b_1 = \omega\times b_1`, :math:`\dot s_{xy} = v_{xy}`,
+    :math:`\dot v_{xy} = F_{xy}/m` with :math:`F = g_n(\hat z - \mu v_A)` and
+    the normal force :math:`g_n` of the module docstring.
+
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
+    t : float
+        Time [s] (unused: the system is autonomous).
     x : array_like, shape (13,)
-        ``(omega[3], e3[3], b1[3], s_x, s_y, v_x, v_y)``: angular velocity,
-        symmetry axis, body axis, horizontal position and velocity of the
-        centre of mass.
+        ``(omega[3], e3[3], b1[3], s_x, s_y, v_x, v_y)``: angular velocity
+        [rad/s], symmetry axis and body axis [-], horizontal position [m] and
+        velocity [m/s] of the centre of mass.  Not validated.
     mu : float
         Friction coefficient [s/m].
 
     Returns
     -------
     ndarray, shape (13,)
+        The time derivative of ``x`` [rad/s², 1/s, 1/s, m/s, m/s²].
+
+    See Also
+    --------
+    sliding_kernel : The fast scalar version used by the integrator.
+
+    Examples
+    --------
+    On a frictionless plane no horizontal force acts, so the centre of mass
+    keeps its horizontal velocity:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.kinematics import orientation_state
+    >>> x = np.concatenate([orientation_state([0.7, 0.3, 1.1, 0.5, 2.0, 40.0]), [0, 0, 0.01, -0.02]])
+    >>> sliding_rhs(top, 0.0, x, 0.0)[11:].tolist()
+    [0.0, 0.0]
     """
     x = np.asarray(x, dtype=float)
     omega_dot, e3dot, b1dot, v, _, F, _ = _dynamics(top, x, mu)
@@ -134,8 +183,10 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Parameters
     ----------
     top : TippeTop
+        The top's parameters.
     y0 : array_like, shape (6,)
-        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``.
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
     t_eval : array_like, shape (N,)
         Strictly increasing output times [s].
     mu : float
@@ -156,8 +207,33 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Raises
     ------
     ValueError
-        For a bad ``mu`` or ``v0``, or an initial state whose normal force is
-        not positive.
+        If ``mu`` is not a finite non-negative real number; if ``y0`` is not
+        a finite state of shape (6,); if ``t_eval`` is not a finite strictly
+        increasing 1-D array of at least 2 times; if ``v0`` is not finite of
+        shape (2,); if the initial contact factor is not above
+        ``SINGULAR_MARGIN`` (friction too strong, Painlevé's paradox); if the
+        initial normal force is not positive; if ``rtol``/``atol`` is not
+        positive.
+    RuntimeError
+        If the solver fails.
+
+    See Also
+    --------
+    ttlib.simulation.simulate : The rolling top.
+
+    Examples
+    --------
+    The inversion starts: Jellett's λ is conserved, the energy decreases.
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3)
+    >>> bool(np.ptp(traj.lam) < 1e-12 * abs(traj.lam[0])), bool(np.all(np.diff(traj.E) < 0))
+    (True, True)
+    >>> simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], [0.0, 1.0], -0.1)
+    Traceback (most recent call last):
+    ...
+    ValueError: mu must be a finite non-negative number, got -0.1
     """
     if isinstance(mu, bool) or not isinstance(mu, Real) or not np.isfinite(mu) or mu < 0:
         raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
@@ -213,16 +289,50 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         mu=mu, contact_lost_at=lost, singular_at=sing)
 
 
-def sliding_kernel(top: "TippeTop", mu: float):
+def sliding_kernel(top: "TippeTop", mu: float
+                   ) -> Callable[[Sequence[float]], tuple[list[float], float, float]]:
     r"""A fast scalar version of :func:`sliding_rhs` for the integrator.
 
     Returns ``f(x) -> (dx, g_n, c)`` with plain floats: the derivative of the
     13-component state, the normal force, and :math:`c = 1 + mR\alpha(p\times\hat 3)_z`,
-    the factor that multiplies :math:`g_n/m` in the contact condition (1 without
-    friction; where it reaches 0 the normal force is undetermined, the
+    the factor that multiplies :math:`g_n/m` in the contact condition (without
+    friction :math:`c = 1 + m\,(a\times\hat z)\cdot\mathbb I^{-1}(a\times\hat z) \ge 1`;
+    where it reaches 0 the normal force is undetermined, the
     frictional singularity known as Painlevé's paradox).  Same formulas as
-    :func:`_dynamics` (the module docstring), written out component by
-    component; tested against it.
+    the module docstring, written out component by
+    component; tested against :func:`sliding_rhs`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters (read once, when the kernel is made).
+    mu : float
+        Friction coefficient [s/m] (not validated).
+
+    Returns
+    -------
+    callable
+        ``f(x)`` for a sequence ``x`` of 13 floats (the state of
+        :func:`sliding_rhs`), returning ``(dx, g_n, c)``: ``dx`` a list of
+        13 floats, ``g_n`` the normal force [N], ``c`` the contact factor [-].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.kinematics import orientation_state
+    >>> x = np.concatenate([orientation_state([0.7, 0.3, 1.1, 0.5, 2.0, 40.0]), [0, 0, 0.01, -0.02]])
+    >>> dx, g_n, c = sliding_kernel(top, 0.3)(x)
+    >>> bool(np.allclose(dx, sliding_rhs(top, 0.0, x, 0.3), rtol=1e-12))
+    True
+
+    Without friction the factor is the closed form above:
+
+    >>> e3 = x[3:6]
+    >>> axz = np.cross(top.R * (top.alpha * e3 - [0, 0, 1]), [0, 0, 1])
+    >>> I_inv_axz = (axz - (top.I3 - top.I1) / top.I3 * (axz @ e3) * e3) / top.I1
+    >>> bool(np.isclose(sliding_kernel(top, 0.0)(x)[2], 1 + top.m * axz @ I_inv_axz))
+    True
     """
     m, R, al, I1, I3, grav = top.m, top.R, top.alpha, top.I1, top.I3, top.g
     dI = I3 - I1
