@@ -56,7 +56,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["FrictionNeed", "contact_force_on_motion", "friction_need", "trajectory_friction_need",
            "normal_force_from_separation", "precession_friction_need", "turning_latitudes", "N_NODES"]
 
-#: number of uniform nodes in u ∈ [0, 2π) (both branches) on which the extrema are bracketed
+#: default number of uniform nodes in u ∈ [0, 2π) (both branches) on which the extrema are bracketed
 N_NODES = 48
 
 _EPS = np.finfo(float).eps
@@ -80,12 +80,33 @@ class FrictionNeed:
         θ where the maximum of :math:`|F_t|/F_n` is attained [rad] (NaN where
         ``mu_need`` is infinite).
     theta_dot_sign_mu : ndarray
-        Sign of θ̇ there, +1 or -1 (immaterial at a turning point and for a precession, where
-        θ̇ = 0; 0 where ``mu_need`` is infinite).
+        Sign of θ̇ there, +1 or -1 (immaterial at a turning point, where
+        θ̇ = 0); 0 for precessions and vertical rotations (θ̇ ≡ 0) and where
+        ``mu_need`` is infinite.
     max_tangential_force : ndarray
         :math:`\max |F_t|` over the motion [N] (on the grid, not refined).
     theta1, theta2 : ndarray
         Turning latitudes of the motion [rad] (:func:`ttlib.atlas.classify`).
+
+    See Also
+    --------
+    friction_need : Computes it.
+
+    Examples
+    --------
+    A steady precession needs the closed-form coefficient of
+    :func:`precession_friction_need`, and its normal force is the weight:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> from ttlib.special import precession_state
+    >>> y = precession_state(top, 1.2, 5.0)
+    >>> need = friction_need(top, *integrals(top, y[0], y[3], y[4], y[5]))
+    >>> bool(np.isclose(need.mu_need, precession_friction_need(top, 1.2, 5.0, y[5])))
+    True
+    >>> bool(np.isclose(need.min_normal_force, top.m * top.g)), float(need.theta_dot_sign_mu)
+    (True, 0.0)
     """
 
     min_normal_force: NDArray
@@ -127,22 +148,57 @@ def contact_force_on_motion(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam
                             E: ArrayLike, sign: ArrayLike = 1) -> tuple[NDArray, NDArray]:
     r"""Normal force and magnitude of the tangential force at θ on the rolling motion (D, λ, E).
 
+    The state :math:`(\omega, \hat 3)` at φ = 0 is rebuilt from (D, λ, E, θ)
+    (:math:`\omega_3` from D, φ̇ from λ, :math:`\dot\theta^2 = (E - V)/g`) and
+    passed to :func:`ttlib.equations.contact_force`.
+
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     theta : array_like
-        Inclination [rad] in the allowed region :math:`V(\cos\theta) \le E` (θ̇² is
-        clipped at 0 outside it, to absorb rounding at the turning points).
+        Inclination [rad] in [0, π] and in the allowed region
+        :math:`V(\cos\theta) \le E` (θ̇² is clipped at 0 outside it, to
+        absorb rounding at the turning points).
     D, lam : array_like
         Routh's and Jellett's integrals [kg m²/s].
     E : array_like
         Energy [J].
-    sign : array_like of {+1, -1, 0}
-        Sign of θ̇ (the branch); all broadcast together.
+    sign : array_like of {+1, -1, 0}, optional
+        Sign of θ̇ (the branch), default +1; all five broadcast together.
 
     Returns
     -------
-    F_n, F_t : ndarray
-        :math:`F_z` and :math:`|F_{xy}|` of :func:`ttlib.equations.contact_force` [N].
+    F_n : ndarray or float
+        :math:`F_z` of :func:`ttlib.equations.contact_force` [N], the
+        broadcast shape (a 0-d result as a scalar).
+    F_t : ndarray or float
+        :math:`|F_{xy}|` [N].
+
+    Raises
+    ------
+    ValueError
+        If some θ is not finite or lies outside [0, π].
+
+    See Also
+    --------
+    normal_force_from_separation : An independent formula for :math:`F_n`.
+
+    Examples
+    --------
+    At a turning point of a nutation it is the contact force of the state
+    there:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> from ttlib.equations import contact_force
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> y = [0.5, 0.0, 0.0, 0.0, 5.0, 30.0]
+    >>> F_n, F_t = contact_force_on_motion(top, 0.5, *integrals(top, y[0], y[3], y[4], y[5]))
+    >>> F = contact_force(top, euler_to_vector(y))
+    >>> bool(np.isclose(F_n, F[2]) and np.isclose(F_t, np.hypot(F[0], F[1])))
+    True
     """
     th, D, lam, E, sign = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta, D, lam, E, sign)))
     if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
@@ -157,12 +213,54 @@ def contact_force_on_motion(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam
 
 def normal_force_from_separation(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike,
                                  E: ArrayLike) -> NDArray:
-    r"""The normal force [N] at θ from the separation equation alone (no vector equations).
+    r"""The normal force at θ from the separation equation alone (no vector equations).
 
-    :math:`F_n = mg + mR\alpha(\sin\theta\,\ddot\theta + \cos\theta\,\dot\theta^2)` with
-    :math:`\dot\theta^2 = (E-V)/g`, :math:`\ddot\theta = -(V_\theta + g_\theta\dot\theta^2)/(2g)`,
+    .. math::
+
+       F_n = mg + mR\alpha(\sin\theta\,\ddot\theta + \cos\theta\,\dot\theta^2)
+
+    with :math:`\dot\theta^2 = (E-V)/g`, :math:`\ddot\theta = -(V_\theta + g_\theta\dot\theta^2)/(2g)`,
     :math:`g_\theta = mR^2\alpha\sin\theta` and :math:`V_\theta` by the complex step
     (:func:`ttlib.atlas.dV_dtheta`).  For :math:`0 < \theta < \pi`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : array_like
+        Inclination [rad], strictly between 0 and π, in the allowed region
+        (θ̇² is clipped at 0 outside it).
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J]; all four broadcast together.
+
+    Returns
+    -------
+    ndarray
+        :math:`F_n` [N], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If some θ is not strictly between 0 and π.
+
+    See Also
+    --------
+    contact_force_on_motion : The same from the vector equations.
+
+    Examples
+    --------
+    It agrees with the vector equations:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> DlE = integrals(top, 0.5, 0.0, 5.0, 30.0)
+    >>> theta = np.array([0.35, 0.4, 0.45])
+    >>> bool(np.allclose(normal_force_from_separation(top, theta, *DlE),
+    ...                  contact_force_on_motion(top, theta, *DlE)[0], rtol=1e-10))
+    True
     """
     th, D, lam, E = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta, D, lam, E)))
     if np.any((th <= 0) | (th >= np.pi)):
@@ -177,14 +275,50 @@ def normal_force_from_separation(top: "TippeTop", theta: ArrayLike, D: ArrayLike
 
 def precession_friction_need(top: "TippeTop", theta0: ArrayLike, phi_dot: ArrayLike,
                              omega3: ArrayLike) -> NDArray:
-    r"""The Coulomb coefficient a steady precession needs, in closed form [-].
+    r"""The Coulomb coefficient a steady precession needs, in closed form.
 
-    :math:`\mu = R\sin\theta_0\,|\dot\varphi\,(\omega_3 + \dot\varphi(\alpha-\cos\theta_0))|/g`:
-    the normal force is mg (the centre of mass keeps its height) and the centre of
+    .. math:: \mu = \frac{R\sin\theta_0\,|\dot\varphi\,(\omega_3 + \dot\varphi(\alpha-\cos\theta_0))|}{g}.
+
+    The normal force is mg (the centre of mass keeps its height) and the centre of
     mass, with speed :math:`|v_{CM}| = R\sin\theta_0|\omega_3 + \dot\varphi(\alpha - \cos\theta_0)|`,
     runs on a horizontal circle at the rate φ̇.  It vanishes for the tumbling
     motions (:math:`v_{CM} = 0`).  (θ0, φ̇, ω3) must be a precession
     (:func:`ttlib.special.precession_omega3`); this is not checked.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : array_like
+        Inclination of the precession [rad].
+    phi_dot : array_like
+        Its azimuthal rate [rad/s].
+    omega3 : array_like
+        Its spin [rad/s]; all three broadcast together.
+
+    Returns
+    -------
+    ndarray
+        The coefficient μ [-] (dimensionless, Coulomb), the broadcast shape.
+
+    See Also
+    --------
+    friction_need : The same for any rolling motion.
+
+    Examples
+    --------
+    The ratio :math:`|F_t|/F_n` of the contact force on the precession:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.special import precession_state
+    >>> from ttlib.equations import contact_force
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> y = precession_state(top, 1.2, 5.0)
+    >>> F = contact_force(top, euler_to_vector(y))
+    >>> mu = precession_friction_need(top, 1.2, 5.0, y[5])
+    >>> round(float(mu), 6), bool(np.isclose(mu, np.hypot(F[0], F[1]) / F[2]))
+    (0.212442, True)
     """
     th, phd, w3 = np.broadcast_arrays(*(np.asarray(x, float) for x in (theta0, phi_dot, omega3)))
     return top.R * np.sin(th) * np.abs(phd * (w3 + phd * (top.alpha - np.cos(th)))) / top.g
@@ -192,15 +326,43 @@ def precession_friction_need(top: "TippeTop", theta0: ArrayLike, phi_dot: ArrayL
 
 
 def turning_latitudes(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> tuple[NDArray, NDArray]:
-    r"""Turning latitudes θ1 ≤ θ2 of the motions (D, λ, E), also for motions through a pole (vectorised).
+    r"""Turning latitudes θ1 ≤ θ2 of the motions (D, λ, E), also for motions through a pole.
 
     Those of :func:`ttlib.atlas.classify` (a pole is one end of the band of the
     nutations that pass through it, on a vertical-rotation line above V(pole)).
+    Vectorised.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J]; all three broadcast together.
+
+    Returns
+    -------
+    theta1 : ndarray or float
+        Smaller turning latitude [rad], the broadcast shape (a scalar for
+        scalar input).
+    theta2 : ndarray or float
+        Larger turning latitude [rad].
 
     Raises
     ------
     ValueError
         If a triple lies below the minimal surface.
+
+    Examples
+    --------
+    A nutation started at rest in θ has its start as a turning latitude:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> th1, th2 = turning_latitudes(top, *integrals(top, 0.5, 0.0, 5.0, 30.0))
+    >>> round(float(th1), 6), round(float(th2), 9)
+    (0.307874, 0.5)
     """
     cls = atlas.classify(top, D, lam, E)
     t1, t2 = np.asarray(cls.theta1, dtype=float), np.asarray(cls.theta2, dtype=float)
@@ -213,7 +375,7 @@ def _theta_of_u(th1, th2, u):
 
 def friction_need(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
                   n_nodes: int = N_NODES) -> FrictionNeed:
-    r"""Minimum normal force and friction coefficient needed by the rolling motions (D, λ, E), vectorised.
+    r"""Minimum normal force and friction coefficient needed by the rolling motions (D, λ, E).
 
     For each triple the turning latitudes come from :func:`turning_latitudes`;
     :math:`F_n` and :math:`|F_t|/F_n` are sampled on ``n_nodes`` uniform nodes of
@@ -225,22 +387,40 @@ def friction_need(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     D, lam : array_like
-        [kg m²/s]
+        Routh's and Jellett's integrals [kg m²/s].
     E : array_like
-        [J]; broadcast with D and lam (e.g. a (100, 100) atlas grid takes a few seconds).
-    n_nodes : int
-        Number of u nodes, at least 8.
+        Energy [J]; broadcast with D and lam (e.g. a (100, 100) atlas grid takes a few seconds).
+    n_nodes : int, optional
+        Number of u nodes, an integer at least 8; default :data:`N_NODES` (48).
 
     Returns
     -------
     FrictionNeed
+        Arrays of the broadcast shape of (D, λ, E) (0-d input gives 0-d
+        arrays).
 
     Raises
     ------
     ValueError
         If a triple lies below the minimal surface (from :func:`ttlib.atlas.classify`),
-        or ``n_nodes < 8``.
+        or ``n_nodes`` is not an integer at least 8.
+
+    See Also
+    --------
+    trajectory_friction_need : The same from a sampled simulation.
+
+    Examples
+    --------
+    A nutation between θ1 ≈ 0.31 and θ2 = 0.5 rad needs μ ≈ 0.105:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> need = friction_need(top, *integrals(top, 0.5, 0.0, 5.0, 30.0))
+    >>> round(float(need.mu_need), 4), round(float(need.min_normal_force), 6)
+    (0.1048, 0.187428)
     """
     if int(n_nodes) != n_nodes or n_nodes < 8:
         raise ValueError(f"n_nodes must be an integer >= 8, got {n_nodes!r}")
@@ -326,11 +506,36 @@ def trajectory_friction_need(traj: "Trajectory") -> dict[str, float]:
     Taken over the samples of :attr:`ttlib.simulation.Trajectory.force` (so it is
     only as fine as the sampling).
 
+    Parameters
+    ----------
+    traj : Trajectory
+        A sampled rolling motion (:func:`ttlib.simulation.simulate`).
+
     Returns
     -------
     dict
         ``min_normal_force`` [N], ``theta_min_normal`` [rad], ``mu_need`` [-] (``inf`` if
-        the normal force is not positive somewhere), ``theta_mu`` [rad].
+        the normal force is not positive somewhere), ``theta_mu`` [rad]
+        (``nan`` then).
+
+    See Also
+    --------
+    friction_need : The same, refined, from the integrals.
+
+    Examples
+    --------
+    The samples of one nutation period come close to the refined value of
+    :func:`friction_need`, from below:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.simulation import simulate
+    >>> from ttlib.integrals import integrals
+    >>> traj = simulate(top, [0.5, 0, 0, 0, 5.0, 30.0], np.linspace(0.0, 0.15, 301))
+    >>> sampled = trajectory_friction_need(traj)["mu_need"]
+    >>> exact = float(friction_need(top, *integrals(top, 0.5, 0.0, 5.0, 30.0)).mu_need)
+    >>> bool(sampled <= exact + 1e-12 and exact - sampled < 1e-5)
+    True
     """
     Fn = np.asarray(traj.normal_force)
     Ft = np.hypot(*np.asarray(traj.tangential_force).T)
