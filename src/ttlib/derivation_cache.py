@@ -28,7 +28,7 @@ import sympy as sp
 
 __all__ = ["CACHE_DIR", "fingerprint", "encode", "decode", "cached", "cache_path"]
 
-#: default directory of the cache files (inside the package)
+#: default directory of the cache files (inside the package), a :class:`pathlib.Path`
 CACHE_DIR = Path(__file__).resolve().parent / "_derivations"
 
 _NAMESPACE: dict[str, Any] = {}
@@ -37,6 +37,9 @@ exec("from sympy import *", _NAMESPACE)  # noqa: S102 - the namespace in which s
 
 def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> str:
     """SHA-256 of the sympy version and the source of ``derive`` and ``depends``.
+
+    The hash runs over the text ``"sympy <version>"`` and, for each function,
+    its qualified name and its source (:func:`inspect.getsource`).
 
     Parameters
     ----------
@@ -50,6 +53,22 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
     -------
     str
         64 hexadecimal digits.
+
+    Raises
+    ------
+    OSError
+        If the source of a function cannot be found (from :func:`inspect.getsource`).
+    TypeError
+        If ``derive`` or a dependency is not a Python function (e.g. a builtin).
+
+    Examples
+    --------
+    >>> from ttlib import symbolic
+    >>> fp = fingerprint(symbolic.frame_vectors)
+    >>> len(fp), fp == fingerprint(symbolic.frame_vectors)
+    (64, True)
+    >>> fp == fingerprint(symbolic.frame_vectors, depends=[symbolic.separation])
+    False
     """
     h = hashlib.sha256()
     h.update(f"sympy {sp.__version__}\n".encode())
@@ -61,7 +80,43 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
 
 
 def encode(value: Any) -> Any:
-    """A JSON-serialisable form of ``value`` (sympy objects as ``srepr`` text)."""
+    """A JSON-serialisable form of ``value`` (sympy objects as ``srepr`` text).
+
+    Parameters
+    ----------
+    value : sympy object, or tuple, list or str-keyed dict of them (nested)
+        What to store.
+
+    Returns
+    -------
+    dict
+        One key naming the kind (``"expr"``, ``"matrix"``, ``"dict"``,
+        ``"tuple"``, ``"list"``) and its content.
+
+    Raises
+    ------
+    ValueError
+        If a dict has a key that is not a ``str``, an object has another
+        type (also a plain ``int`` or ``float``: use sympy numbers), or a
+        sympy object's ``srepr`` does not evaluate back to it (e.g. an
+        undefined function with assumptions, such as the Euler angles of
+        :mod:`ttlib.symbolic`).
+
+    See Also
+    --------
+    decode : The inverse.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x", positive=True)
+    >>> encode((x**2, sp.Matrix([[1, x]])))
+    {'tuple': [{'expr': "Pow(Symbol('x', positive=True), Integer(2))"}, {'matrix': "ImmutableDenseMatrix([[Integer(1), Symbol('x', positive=True)]])"}]}
+    >>> encode({1: x})
+    Traceback (most recent call last):
+    ...
+    ValueError: value: dict keys must be str
+    """
     if isinstance(value, sp.MatrixBase):
         return {"matrix": _srepr(sp.ImmutableMatrix(value))}
     if isinstance(value, sp.Basic):
@@ -89,7 +144,35 @@ def _srepr(value: sp.Basic) -> str:
 
 
 def decode(data: Any) -> Any:
-    """Inverse of :func:`encode`."""
+    """Inverse of :func:`encode`.
+
+    Parameters
+    ----------
+    data : dict
+        A result of :func:`encode` (e.g. read back from JSON).
+
+    Returns
+    -------
+    object
+        The stored value; matrices come back as mutable ``sympy.Matrix``.
+
+    Raises
+    ------
+    ValueError
+        If ``data`` is not a one-key dict or names an unknown kind.
+
+    See Also
+    --------
+    encode : The inverse.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x", real=True)
+    >>> value = {"e": sp.sin(x) / x, "m": sp.Matrix([x, 1]), "t": (x, [sp.Integer(2)])}
+    >>> decode(encode(value)) == value
+    True
+    """
     if not isinstance(data, dict) or len(data) != 1:
         raise ValueError("data: not an encoded derivation")
     (kind, body), = data.items()
@@ -107,7 +190,35 @@ def decode(data: Any) -> Any:
 
 
 def cache_path(name: str, directory: Path | str | None = None) -> Path:
-    """The file of the derivation ``name``."""
+    """The file of the derivation ``name``.
+
+    Parameters
+    ----------
+    name : str
+        A non-empty identifier of letters, digits and underscores.
+    directory : path, optional
+        Cache directory; default :data:`CACHE_DIR`.
+
+    Returns
+    -------
+    pathlib.Path
+        ``directory / f"{name}.json"``.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is empty or has characters other than letters, digits
+        and underscores.
+
+    Examples
+    --------
+    >>> cache_path("kane_accelerations", "/tmp/cache").as_posix()
+    '/tmp/cache/kane_accelerations.json'
+    >>> cache_path("../etc")
+    Traceback (most recent call last):
+    ...
+    ValueError: name: must be a non-empty identifier, got '../etc'
+    """
     if not name or not name.replace("_", "").isalnum():
         raise ValueError(f"name: must be a non-empty identifier, got {name!r}")
     return Path(CACHE_DIR if directory is None else directory) / f"{name}.json"
@@ -116,6 +227,10 @@ def cache_path(name: str, directory: Path | str | None = None) -> Path:
 def cached(name: str, derive: Callable[[], Any], depends: Iterable[Callable] = (),
            directory: Path | str | None = None, write: bool = True) -> Any:
     """The result of ``derive()``, read from the cache when its fingerprint is current.
+
+    A missing, unreadable or stale file (different :func:`fingerprint`) makes
+    it call ``derive()``; the fresh result is written when ``write`` is true
+    and the directory is writable.
 
     Parameters
     ----------
@@ -127,13 +242,36 @@ def cached(name: str, derive: Callable[[], Any], depends: Iterable[Callable] = (
         Functions whose source is part of the fingerprint (see :func:`fingerprint`).
     directory : path, optional
         Cache directory; default :data:`CACHE_DIR`.
-    write : bool
-        Write a fresh result to the cache (ignored if the directory is not writable).
+    write : bool, optional
+        Write a fresh result to the cache (default true; ignored if the
+        directory is not writable).
 
     Returns
     -------
     object
         What ``derive()`` returns (sympy matrices come back mutable).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not an identifier (:func:`cache_path`), or a fresh
+        result cannot be stored (:func:`encode`) while ``write`` is true.
+
+    Examples
+    --------
+    The second call reads the file instead of deriving:
+
+    >>> import tempfile
+    >>> import sympy as sp
+    >>> calls = []
+    >>> def derive():
+    ...     calls.append(1)
+    ...     return sp.expand((sp.Symbol("x") + 1) ** 5)
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     first = cached("a_vector", derive, directory=tmp)
+    ...     second = cached("a_vector", derive, directory=tmp)
+    >>> len(calls), first == second
+    (1, True)
     """
     depends = tuple(depends)
     fp = fingerprint(derive, depends)
