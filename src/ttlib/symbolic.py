@@ -51,7 +51,34 @@ def _d(expr: sp.Expr) -> sp.Expr:
 
 @lru_cache(maxsize=None)
 def frame_vectors() -> dict[str, sp.Matrix]:
-    r"""Components in the moving frame of :math:`\hat z`, :math:`a`, :math:`\omega`, :math:`L`, :math:`\omega_{\rm ref}`."""
+    r"""Components in the moving frame of :math:`\hat z`, :math:`a`, :math:`\omega`, :math:`L`, :math:`\omega_{\rm ref}`.
+
+    .. math::
+
+       \hat z = (-\sin\theta, 0, \cos\theta),\quad
+       a = R(\sin\theta, 0, \alpha-\cos\theta),\quad
+       \omega = (-\dot\varphi\sin\theta, \dot\theta, \omega_3),\\
+       L = (I_1\omega_1, I_1\omega_2, I_3\omega_3),\quad
+       \omega_{\rm ref} = (-\dot\varphi\sin\theta, \dot\theta, \dot\varphi\cos\theta).
+
+    Returns
+    -------
+    dict of str to sympy.Matrix
+        ``"zhat"``, ``"a"`` [m], ``"omega"`` [rad/s], ``"L"`` [kg m²/s],
+        ``"omega_ref"`` [rad/s]: 3×1 matrices of components along
+        :math:`(\hat 1, \hat 2, \hat 3)`, in the functions
+        :data:`theta`, :data:`phi`, :data:`omega3` of :data:`t` and the
+        parameter symbols.
+
+    Examples
+    --------
+    :math:`a = R(\alpha\hat 3 - \hat z)`:
+
+    >>> import sympy as sp
+    >>> v = frame_vectors()
+    >>> sp.simplify(v["a"] - R * (alpha * sp.Matrix([0, 0, 1]) - v["zhat"])) == sp.zeros(3, 1)
+    True
+    """
     s, c = sp.sin(theta), sp.cos(theta)
     zhat = sp.Matrix([-s, 0, c])
     a = R * sp.Matrix([s, 0, alpha - c])
@@ -75,6 +102,29 @@ def vector_equation_components() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     :math:`\dot L - a\times[m g\hat z - m\,(\omega\times a)^{\cdot}]`, each of
     which vanishes on a rolling motion.  They are linear in
     :math:`\ddot\theta, \ddot\varphi, \dot\omega_3`.
+
+    Returns
+    -------
+    tuple of 3 sympy.Expr
+        The components along :math:`\hat 1, \hat 2, \hat 3` [kg m²/s²],
+        expanded, in the functions :data:`theta`, :data:`phi`,
+        :data:`omega3` of :data:`t` and their derivatives.
+
+    See Also
+    --------
+    paper_component_equations : The paper's printed form of the same.
+
+    Examples
+    --------
+    The top at rest upright, θ ≡ 0 without spin, is an equilibrium, and the
+    paper's printed components agree with these:
+
+    >>> import sympy as sp
+    >>> eqs = vector_equation_components()
+    >>> [sp.simplify(e.subs(omega3, 0).subs(theta, 0).doit()) for e in eqs]
+    [0, 0, 0]
+    >>> [sp.expand(a - b) for a, b in zip(eqs, paper_component_equations())]
+    [0, 0, 0]
     """
     v = frame_vectors()
     a, zhat, omega, L = v["a"], v["zhat"], v["omega"], v["L"]
@@ -93,8 +143,31 @@ def euler_accelerations() -> dict[str, sp.Expr]:
     Returns
     -------
     dict
-        ``{"theta_ddot": ..., "phi_ddot": ..., "omega3_dot": ...}`` in terms of
-        the plain symbols ``th, thd, phd, w3`` (θ, θ̇, φ̇, ω3) and the parameters.
+        ``{"theta_ddot": ..., "phi_ddot": ..., "omega3_dot": ...}`` [rad/s²]
+        in terms of the plain real symbols ``theta, theta_dot, phi_dot,
+        omega_3`` (θ, θ̇, φ̇, ω3; also returned under ``"symbols"``, in that
+        order) and the parameters.
+
+    See Also
+    --------
+    ttlib.equations.euler_rhs : The numerical form.
+    ttlib.kane.kane_accelerations : An independent derivation.
+
+    Examples
+    --------
+    The numerical right-hand side agrees with these formulas:
+
+    >>> import numpy as np
+    >>> import sympy as sp
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.equations import euler_rhs
+    >>> acc = euler_accelerations()
+    >>> th, thd, phd, w3 = acc["symbols"]
+    >>> point = {m: top.m, R: top.R, alpha: top.alpha, I1: top.I1, I3: top.I3, g: top.g,
+    ...          th: 0.7, thd: 1.5, phd: 3.0, w3: 60.0}
+    >>> exact = [float(acc[k].subs(point)) for k in ("theta_ddot", "phi_ddot", "omega3_dot")]
+    >>> bool(np.allclose(exact, euler_rhs(top, 0.0, [0.7, 0, 0, 1.5, 3.0, 60.0])[3:], rtol=1e-12))
+    True
     """
     return cached("symbolic_euler_accelerations", _derive_euler_accelerations,
                   depends=_EULER_DEPENDS)
@@ -126,10 +199,21 @@ _EULER_DEPENDS = (frame_vectors, _frame_derivative, vector_equation_components)
 
 
 def paper_component_equations() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
-    r"""The paper's equations (firstcomp)–(thirdcomp), transcribed as printed.
+    r"""The paper's component equations of Section 3, transcribed as printed.
 
+    Equations ``eq:firstcomp``–``eq:thirdcomp`` of the paper's LaTeX source.
     Each is returned as ``lhs - rhs``; they are in the same Euler-angle
     functions of ``t`` as :func:`vector_equation_components`.
+
+    Returns
+    -------
+    tuple of 3 sympy.Expr
+        The three equations [kg m²/s²].
+
+    See Also
+    --------
+    vector_equation_components : The derived components (an example there
+        compares the two).
     """
     s, c = sp.sin(theta), sp.cos(theta)
     thd, phd = _d(theta), _d(phi)
@@ -147,7 +231,35 @@ def paper_component_equations() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 
 def paper_euler_accelerations() -> dict[str, sp.Expr]:
-    r"""The paper's equations (theequations), as printed, in the plain symbols of :func:`euler_accelerations`."""
+    r"""The paper's coordinate equations, as printed, in the plain symbols of :func:`euler_accelerations`.
+
+    Equations ``eq:ttmacddtheta``–``eq:ttmacdomega`` (``eq:theequations``)
+    of the paper's LaTeX source, Section 3.
+
+    Returns
+    -------
+    dict
+        ``{"theta_ddot", "phi_ddot", "omega3_dot"}`` [rad/s²], sympy
+        expressions.
+
+    See Also
+    --------
+    euler_accelerations : The derived form.
+
+    Examples
+    --------
+    They agree with the derived accelerations (at an exact rational point,
+    :math:`\cos\theta = 3/5`):
+
+    >>> import sympy as sp
+    >>> acc, paper = euler_accelerations(), paper_euler_accelerations()
+    >>> th, thd, phd, w3 = acc["symbols"]
+    >>> point = {m: sp.Rational(1, 50), R: sp.Rational(1, 50), alpha: sp.Rational(3, 10),
+    ...          I1: sp.Rational(47, 10**7), I3: sp.Rational(5, 10**6), g: sp.Rational(981, 100),
+    ...          th: sp.acos(sp.Rational(3, 5)), thd: 1, phd: 2, w3: 30}
+    >>> [sp.nsimplify(sp.simplify((acc[k] - paper[k]).subs(point))) for k in paper]
+    [0, 0, 0]
+    """
     th, thd, phd, w3 = euler_accelerations()["symbols"]
     s, c = sp.sin(th), sp.cos(th)
     A = alpha - c
@@ -174,7 +286,25 @@ def integral_expressions() -> dict[str, sp.Expr]:
     * :math:`E = \tfrac12 m v_{CM}^2 + \tfrac12\omega\cdot L + m g\,s\cdot\hat z`
       with :math:`v_{CM} = -\omega\times a` and :math:`s\cdot\hat z = R(1-\alpha\cos\theta)`.
 
-    Returned in the Euler-angle functions of ``t``.
+    Returns
+    -------
+    dict
+        ``{"D", "lambda"}`` [kg m²/s] and ``{"E"}`` [J], sympy expressions
+        in the Euler-angle functions of ``t``.
+
+    See Also
+    --------
+    ttlib.integrals.integrals : The numerical form.
+
+    Examples
+    --------
+    Jellett's integral is the paper's coordinate formula:
+
+    >>> import sympy as sp
+    >>> lam = integral_expressions()["lambda"]
+    >>> printed = I1 * sp.diff(phi, t) * sp.sin(theta)**2 - (alpha - sp.cos(theta)) * I3 * omega3
+    >>> sp.expand(lam - printed)
+    0
     """
     v = frame_vectors()
     a, zhat, omega, L = v["a"], v["zhat"], v["omega"], v["L"]
@@ -189,11 +319,23 @@ def integral_expressions() -> dict[str, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def integral_time_derivatives() -> dict[str, sp.Expr]:
-    r"""dD/dt, dλ/dt, dE/dt on rolling motions, simplified: each is identically zero.
+    r"""Compute dD/dt, dλ/dt, dE/dt on rolling motions, simplified: each is identically zero.
 
     The second derivatives are eliminated with :func:`euler_accelerations`.
-    Read from the on-disk cache when current, otherwise derived by
-    :func:`_derive_integral_time_derivatives` (~15 s).
+    Read from the on-disk cache when current, otherwise derived afresh
+    (~15 s).
+
+    Returns
+    -------
+    dict
+        ``{"D", "lambda", "E"}``: the simplified time derivatives
+        [kg m²/s², kg m²/s², W], sympy expressions in the plain symbols of
+        :func:`euler_accelerations`.
+
+    Examples
+    --------
+    >>> integral_time_derivatives()
+    {'D': 0, 'lambda': 0, 'E': 0}
     """
     return cached("symbolic_integral_time_derivatives", _derive_integral_time_derivatives,
                   depends=_EULER_DEPENDS + (_derive_euler_accelerations, integral_expressions))
@@ -229,7 +371,13 @@ def separation() -> dict[str, sp.Expr]:
     Returns
     -------
     dict
-        ``{"g": g(z), "V": V(z, D, lam), "d": d(z), "symbols": (z, D, lam, theta_dot)}``.
+        ``{"g": g(z), "V": V(z, D, lam), "d": d(z), "symbols": (z, D, lam, theta_dot)}``:
+        g in kg m², V in J, d dimensionless; z, D, λ, θ̇ real symbols.
+        Not cached on disk: the first call takes about 2 s.
+
+    See Also
+    --------
+    paper_separation : The paper's printed g and V.
     """
     z = sp.Symbol("z", real=True)
     D, lam = sp.symbols("D lambda", real=True)
@@ -251,7 +399,27 @@ def separation() -> dict[str, sp.Expr]:
 
 
 def paper_separation() -> dict[str, sp.Expr]:
-    r"""The paper's g(cos θ) and V(z, D, λ) (equation (sepeq)), as printed, in the symbols of :func:`separation`."""
+    r"""The paper's g(cos θ) and V(z, D, λ), as printed, in the symbols of :func:`separation`.
+
+    Equation ``eq:sepeq`` of the paper's LaTeX source (Section 4):
+
+    .. math::
+
+       g(z) = \tfrac12 I_3\bigl(\beta((\alpha-z)^2 + 1 - z^2) + \gamma\bigr),\qquad
+       V = mgR(1-\alpha z) + \frac{1}{2I_3 d(z)}\Bigl[\frac{M^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
+           + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)M}{\gamma}\Bigr],
+
+    with :math:`M = \lambda\sqrt{d(z)} + (\alpha-z)D`.
+
+    Returns
+    -------
+    dict
+        ``{"g", "V"}``: sympy expressions [kg m², J].
+
+    See Also
+    --------
+    separation : The derived g and V.
+    """
     z, D, lam, _ = separation()["symbols"]
     beta = m * R**2 / I3
     gamma = I1 / I3
