@@ -33,17 +33,20 @@ is cached (later calls are free); importing the module builds nothing.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import sympy as sp
 
 from .derivation_cache import cached
 from .symbolic import I1, I3, R, alpha, g, m
 
+if TYPE_CHECKING:  # pragma: no cover
+    from sympy.physics.vector import Vector
+
 __all__ = ["kane_system", "kane_accelerations", "kane_accelerations_numeric",
            "kane_energy", "kane_angular_momentum_about_cm", "kane_contact_vector", "plain_symbols"]
 
-#: keys of the parameter mapping accepted by :func:`kane_accelerations_numeric`
+#: keys of the parameter mapping accepted by :func:`kane_accelerations_numeric` (str to sympy.Symbol)
 PARAMETERS = {"m": m, "R": R, "alpha": alpha, "I1": I1, "I3": I3, "g": g}
 
 
@@ -55,6 +58,19 @@ def plain_symbols() -> dict[str, sp.Symbol]:
     :func:`ttlib.symbolic.euler_accelerations` (same names, ``real=True``),
     so they compare equal to its ``"symbols"``; ``varphi`` and ``psi`` are
     for the orientation-dependent objects (vectors in :math:`N`).
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        Keys ``"theta"``, ``"theta_dot"``, ``"phi_dot"``, ``"omega_3"``,
+        ``"varphi"``, ``"psi"`` (angles in rad, rates in rad/s).
+
+    Examples
+    --------
+    >>> from ttlib.symbolic import euler_accelerations
+    >>> P = plain_symbols()
+    >>> tuple(P[k] for k in ("theta", "theta_dot", "phi_dot", "omega_3")) == euler_accelerations()["symbols"]
+    True
     """
     th, thd, phd, w3 = sp.symbols("theta theta_dot phi_dot omega_3", real=True)
     ph, ps = sp.symbols("varphi psi", real=True)
@@ -62,8 +78,10 @@ def plain_symbols() -> dict[str, sp.Symbol]:
 
 
 @lru_cache(maxsize=None)
-def kane_system() -> dict:
+def kane_system() -> dict[str, Any]:
     """Build the Kane model and form Kane's equations.
+
+    About 0.6–1 s on the first call (cached in memory afterwards).
 
     Returns
     -------
@@ -76,6 +94,10 @@ def kane_system() -> dict:
         kinematic equations), ``"u_dependent"`` (:math:`u_4, u_5` in terms of
         :math:`q, u_1, u_2, u_3`), ``"to_plain"`` (a function replacing
         dynamicsymbols by the plain symbols of :func:`plain_symbols`).
+
+    See Also
+    --------
+    kane_accelerations : The accelerations solved from this system.
     """
     from sympy.physics.mechanics import (KanesMethod, Point, ReferenceFrame, RigidBody,
                                          dynamicsymbols, inertia)
@@ -152,7 +174,7 @@ def _derive_plain_system() -> tuple[sp.Matrix, sp.Matrix]:
 
 
 @lru_cache(maxsize=None)
-def kane_accelerations() -> dict:
+def kane_accelerations() -> dict[str, Any]:
     r""":math:`\ddot\theta, \ddot\varphi, \dot\omega_3` from Kane's equations, simplified.
 
     The linear system is solved at :math:`\varphi = \psi = 0`: the dynamics is
@@ -165,10 +187,29 @@ def kane_accelerations() -> dict:
     Returns
     -------
     dict
-        ``{"theta_ddot", "phi_ddot", "omega3_dot"}`` in the symbols
+        ``{"theta_ddot", "phi_ddot", "omega3_dot"}`` [rad/s²] in the symbols
         ``theta, theta_dot, phi_dot, omega_3`` (also returned under
         ``"symbols"``, in that order) and ``m, R, alpha, I_1, I_3, g``.
         Read from the on-disk cache when it is current.
+
+    See Also
+    --------
+    ttlib.symbolic.euler_accelerations : The derivation from the vector equations.
+
+    Examples
+    --------
+    Kane's method and the vector equations give the same accelerations
+    (compared at a point, which is fast; the tests compare the expressions):
+
+    >>> import sympy as sp
+    >>> from ttlib import symbolic as S
+    >>> kane, vec = kane_accelerations(), S.euler_accelerations()
+    >>> th, thd, phd, w3 = kane["symbols"]
+    >>> point = {S.m: sp.Rational(1, 50), S.R: sp.Rational(1, 50), S.alpha: sp.Rational(3, 10),
+    ...          S.I1: sp.Rational(47, 10**7), S.I3: sp.Rational(5, 10**6), S.g: sp.Rational(981, 100),
+    ...          th: sp.acos(sp.Rational(3, 5)), thd: 1, phd: 2, w3: 30}
+    >>> [sp.nsimplify(sp.simplify((kane[k] - vec[k]).subs(point))) for k in ("theta_ddot", "phi_ddot", "omega3_dot")]
+    [0, 0, 0]
     """
     return cached("kane_accelerations", _derive_kane_accelerations,
                   depends=(kane_system, plain_symbols, _derive_plain_system))
@@ -213,7 +254,7 @@ def _numbers(params: Mapping[str, object], state: Mapping[str, object] | Sequenc
 def kane_accelerations_numeric(params: Mapping[str, object],
                                state: Mapping[str, object] | Sequence[object],
                                digits: int = 50) -> dict[str, sp.Expr]:
-    r"""Kane's accelerations at given numbers: numbers first, then the linear solve.
+    r"""Evaluate Kane's accelerations at given numbers: numbers first, then the linear solve.
 
     Parameters
     ----------
@@ -238,6 +279,40 @@ def kane_accelerations_numeric(params: Mapping[str, object],
         when the system is rational, otherwise :class:`~sympy.Float` with
         ``digits`` digits (working precision a few digits higher).  Unlike :func:`kane_accelerations`
         this keeps the :math:`\varphi, \psi` dependence of the raw equations.
+        Units rad/s² for SI inputs.
+
+    Raises
+    ------
+    ValueError
+        If a key of ``PARAMETERS`` is missing from ``params``, or a sequence
+        ``state`` does not have exactly 6 entries.
+    KeyError
+        If ``params`` has a key that is not one of ``m, R, alpha, I1, I3, g``,
+        or a mapping ``state`` lacks ``theta``, ``theta_dot``, ``phi_dot`` or
+        ``omega3``.
+
+    See Also
+    --------
+    kane_accelerations : The symbolic accelerations.
+
+    Examples
+    --------
+    The book's default top, exactly, at :math:`\cos\theta = 3/5`: the result is
+    rational, and it agrees with the numerical equations of
+    :mod:`ttlib.equations`:
+
+    >>> import numpy as np
+    >>> import sympy as sp
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.equations import euler_rhs
+    >>> params = dict(m=sp.Rational(1, 50), R=sp.Rational(1, 50), alpha=sp.Rational(3, 10),
+    ...               I1=sp.Rational(47, 15625000), I3=sp.Rational(1, 312500), g=sp.Rational(981, 100))
+    >>> acc = kane_accelerations_numeric(params, (sp.acos(sp.Rational(3, 5)), 0, 0, 1, 2, 30))
+    >>> all(v.is_Rational for v in acc.values())
+    True
+    >>> numeric = euler_rhs(top, 0.0, [np.arccos(0.6), 0, 0, 1, 2, 30])[3:]
+    >>> bool(np.allclose([float(v) for v in acc.values()], numeric, rtol=1e-12))
+    True
     """
     subs = _numbers(params, state)
     M, F = _plain_system()
@@ -275,6 +350,16 @@ def kane_energy() -> sp.Expr:
     constraints) and :math:`z_C = R(1-\alpha\cos\theta)`.  After reducing
     :math:`\sin^2 = 1-\cos^2` in :math:`\varphi` and :math:`\psi` it depends
     on ``theta, theta_dot, phi_dot, omega_3`` only (the tests check this).
+
+    Returns
+    -------
+    sympy.Expr
+        E [J] in the plain symbols of :func:`plain_symbols` and the
+        parameters, collected in m.
+
+    See Also
+    --------
+    ttlib.symbolic.integral_expressions : The energy from the vector objects.
     """
     S = kane_system()
     N, C, O = S["N"], S["C"], S["O"]
@@ -286,12 +371,19 @@ def kane_energy() -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def kane_angular_momentum_about_cm():
+def kane_angular_momentum_about_cm() -> "Vector":
     r"""Angular momentum about the centre of mass, ``RigidBody.angular_momentum(C, N)``.
 
-    Returns a :class:`sympy.physics.vector.Vector` expressed in :math:`N`
-    (``kane_system()["N"]``), its components in the plain symbols
-    ``theta, varphi, psi, theta_dot, phi_dot, omega_3``.
+    Returns
+    -------
+    sympy.physics.vector.Vector
+        L [kg m²/s] expressed in :math:`N` (``kane_system()["N"]``), its
+        components in the plain symbols
+        ``theta, varphi, psi, theta_dot, phi_dot, omega_3``.
+
+    See Also
+    --------
+    kane_contact_vector : The vector a, for Jellett's :math:`\lambda = -L\cdot a/R`.
     """
     S = kane_system()
     N = S["N"]
@@ -300,8 +392,15 @@ def kane_angular_momentum_about_cm():
 
 
 @lru_cache(maxsize=None)
-def kane_contact_vector():
-    r"""The vector :math:`a` from the centre of mass to the contact point, in :math:`N`, plain symbols."""
+def kane_contact_vector() -> "Vector":
+    r"""The vector :math:`a` from the centre of mass to the contact point, in :math:`N`, plain symbols.
+
+    Returns
+    -------
+    sympy.physics.vector.Vector
+        :math:`a = R(\alpha\hat 3 - \hat z)` [m] expressed in :math:`N`,
+        components in the plain symbols ``theta, varphi`` and ``R, alpha``.
+    """
     S = kane_system()
     N = S["N"]
     a = S["A"].pos_from(S["C"]).express(N)
