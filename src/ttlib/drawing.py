@@ -1,13 +1,14 @@
 r"""Figures of the top itself: its cross-section with the frames, and paths of its axis on the unit sphere."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
+    from mpl_toolkits.mplot3d.axes3d import Axes3D
 
     from .top import TippeTop
 
@@ -26,11 +27,28 @@ def draw_cross_section(ax: "Axes", top: "TippeTop", theta: float = 0.5) -> None:
 
     Parameters
     ----------
-    ax : matplotlib Axes
+    ax : matplotlib.axes.Axes
+        A 2-D axes to draw into (its limits are set and its axis turned off).
     top : TippeTop
         Only ``alpha`` is used.
-    theta : float
-        Inclination of the symmetry axis [rad].
+    theta : float, optional
+        Inclination of the symmetry axis [rad]; default 0.5.
+
+    See Also
+    --------
+    draw_axis_path : The path of the axis on the unit sphere.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> from ttlib.top import DEFAULT_TOP
+    >>> fig, ax = plt.subplots()
+    >>> draw_cross_section(ax, DEFAULT_TOP, theta=0.6)
+    >>> [float(x) for x in ax.get_xlim()], ax.axison
+    ([-1.6, 1.6], False)
+    >>> plt.close(fig)
     """
     from matplotlib.patches import Arc, Circle
 
@@ -69,16 +87,50 @@ def draw_cross_section(ax: "Axes", top: "TippeTop", theta: float = 0.5) -> None:
     ax.axis("off")
 
 
-def draw_axis_path(ax, e3: ArrayLike, *, color: str = "C0", sphere: bool = True, **kwargs) -> None:
+def draw_axis_path(ax: "Axes3D", e3: ArrayLike, *, color: str = "C0", sphere: bool = True,
+                   **kwargs: Any) -> None:
     r"""Draw the path of the symmetry axis :math:`\hat 3(t)` on the unit sphere.
 
     Parameters
     ----------
-    ax : matplotlib 3-D Axes (``projection="3d"``)
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        A 3-D axes (``projection="3d"``).
     e3 : array_like, shape (N, 3)
-        Unit vectors along the path.
-    sphere : bool
-        Also draw a wire-frame unit sphere with its poles.
+        Unit vectors along the path [-].
+    color : str, optional
+        Matplotlib colour of the path; default ``"C0"``.
+    sphere : bool, optional
+        Also draw a wire-frame unit sphere with its poles; default true.
+    **kwargs
+        Passed to ``ax.plot``.
+
+    Raises
+    ------
+    ValueError
+        If ``e3`` does not have shape (N, 3).
+
+    See Also
+    --------
+    draw_cross_section : The top itself.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plt.figure()
+    >>> ax = fig.add_subplot(projection="3d")
+    >>> u = np.linspace(0.0, 2 * np.pi, 50)
+    >>> circle = np.stack([0.6 * np.cos(u), 0.6 * np.sin(u), 0.8 + 0 * u], axis=1)
+    >>> draw_axis_path(ax, circle, color="C1", lw=2)
+    >>> len(ax.lines)
+    1
+    >>> draw_axis_path(ax, circle.T)
+    Traceback (most recent call last):
+    ...
+    ValueError: e3 must have shape (N, 3), got (3, 50)
+    >>> plt.close(fig)
     """
     e3 = np.asarray(e3, float)
     if e3.ndim != 2 or e3.shape[1] != 3:

@@ -35,7 +35,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["LETTERS", "letter_points", "Realisation", "realise"]
 
-#: letter -> (kind expected from :func:`ttlib.atlas.classify`, description)
+#: letter -> (kind expected from :func:`ttlib.atlas.classify`, description), both str
 LETTERS: dict[str, tuple[str, str]] = {
     "a": ("waves", "nutation with waves"),
     "b": ("cusps", "nutation with cusps"),
@@ -63,10 +63,44 @@ def letter_points(top: "TippeTop", D0: float | None = None, lam0: float | None =
     :math:`E = E_{\min} + 0.1\,mgR`; g has D = λ = 0 and :math:`E = mgR` (a swing
     between θ = 0 and the latitude where the centre of mass is at height R).
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D0 : float, optional
+        Routh's integral of the letters a–d [kg m²/s]; default
+        :math:`-2r_0\lambda_0`.
+    lam0 : float, optional
+        Jellett's integral of the letters a–f [kg m²/s]; default
+        :math:`0.2\sqrt{I_3 mgR}`.
+
+    Returns
+    -------
+    dict
+        Letter -> ``(D [kg m²/s], lam [kg m²/s], E [J])``, the keys of
+        :data:`LETTERS`.
+
     Raises
     ------
     ValueError
         If (D0, λ0) has no cusp latitude (the letters b and c need one).
+
+    See Also
+    --------
+    realise : The motion of a triple.
+
+    Examples
+    --------
+    The precession d lies below the nutations a < b < c of the same (D, λ):
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> pts = letter_points(top)
+    >>> sorted(pts) == sorted(LETTERS)
+    True
+    >>> pts["d"][2] < pts["a"][2] < pts["b"][2] < pts["c"][2]
+    True
+    >>> round(pts["g"][2] / top.mgR, 12)
+    1.0
     """
     scale = np.sqrt(top.I3 * top.mgR)
     r0 = S.vertical_ratio(top, 1)
@@ -118,6 +152,10 @@ class Realisation:
         (min θ, max θ) of the simulated trajectory [rad].
     phi_dot_at_turning : tuple of float
         φ̇ at θ1 and θ2 [rad/s] from the separation formula (0 at a pole).
+
+    See Also
+    --------
+    realise : Makes a realisation.
     """
 
     D: float
@@ -147,17 +185,51 @@ def realise(top: "TippeTop", D: float, lam: float, E: float, *, periods: float =
 
     Parameters
     ----------
-    periods : float
+    top : TippeTop
+        The top's parameters.
+    D, lam : float
+        Routh's and Jellett's integrals [kg m²/s].
+    E : float
+        Energy [J], on or above the minimal surface.
+    periods : float, optional
         Length of the integration in nutation periods (in periods of φ for a
-        precession, in 2π/ω3 for a vertical rotation), unless ``duration`` [s] is given.
-    samples : int
-        Number of output times.
+        precession, in 2π/ω3 for a vertical rotation), unless ``duration`` [s]
+        is given; default 2.
+    samples : int, optional
+        Number of output times, at least 2; default 600.
+    duration : float, optional
+        Length of the integration [s], instead of ``periods``.
+
+    Returns
+    -------
+    Realisation
+        The classification, the trajectory and its measurements.
 
     Raises
     ------
     ValueError
-        Below the minimal surface (from :func:`ttlib.atlas.classify`), or for a
-        non-positive ``periods``/``samples``.
+        Below the minimal surface (from :func:`ttlib.atlas.classify`), if
+        ``periods`` is not positive or ``samples`` is less than 2.
+
+    See Also
+    --------
+    letter_points : The triples of the paper's letters.
+
+    Examples
+    --------
+    The nutation a: the nutation period by quadrature agrees with the
+    spacing of the simulated turning points, and the simulation stays between
+    the turning latitudes of the separation equation:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> r = realise(top, *letter_points(top)["a"], periods=1.0, samples=50)
+    >>> r.kind, round(r.period_quadrature, 6)
+    ('waves', 0.322031)
+    >>> bool(np.isclose(r.period_simulated, r.period_quadrature, rtol=1e-9))
+    True
+    >>> bool(np.allclose(r.theta_range, (r.theta1, r.theta2), atol=1e-3))
+    True
     """
     if not periods > 0:
         raise ValueError(f"periods must be positive, got {periods!r}")
