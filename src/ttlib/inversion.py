@@ -68,16 +68,44 @@ def simulate_inversion(top: "TippeTop", t: ArrayLike, *, omega3: float = INVERSI
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     t : array_like, shape (N,)
         Output times [s], strictly increasing.
-    omega3 : float
-        Initial spin [rad/s].
-    mu : float
-        Friction coefficient [s/m].
-    theta0 : float
-        Initial inclination [rad], in (0, π).
+    omega3 : float, optional
+        Initial spin [rad/s]; default :data:`INVERSION_OMEGA3` (100).
+    mu : float, optional
+        Friction coefficient [s/m]; default :data:`INVERSION_MU` (0.3).
+    theta0 : float, optional
+        Initial inclination [rad], in (0, π); default
+        :data:`INVERSION_THETA0` (0.1).
     **kwargs
         Passed to :func:`ttlib.sliding.simulate_sliding`.
+
+    Returns
+    -------
+    SlidingTrajectory
+        The motion at the times ``t`` (shorter if the contact is lost).
+
+    Raises
+    ------
+    ValueError
+        If ``theta0`` is not in (0, π), and every error of
+        :func:`ttlib.sliding.simulate_sliding` (bad ``mu``, ``t`` or
+        ``omega3``, e.g. a non-finite spin).
+    RuntimeError
+        If the solver fails.
+
+    Examples
+    --------
+    The first 0.2 s of the book's inversion: Jellett's λ is conserved, the
+    energy decreases:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_inversion(top, np.linspace(0.0, 0.2, 5))
+    >>> bool(np.ptp(traj.lam) < 1e-12 * abs(traj.lam[0])), bool(np.all(np.diff(traj.E) < 0))
+    (True, True)
     """
     theta0 = float(theta0)
     if not 0.0 < theta0 < np.pi:
@@ -92,11 +120,36 @@ def rolling_integrals(top: "TippeTop", traj: SlidingTrajectory) -> tuple[NDArray
     rolling velocity :math:`-\omega\times a` of the centre of mass, regular at
     the poles; away from them equal to :func:`ttlib.integrals.integrals` of
     (θ, θ̇, φ̇, ω3).  D and λ equal ``traj.D``, ``traj.lam``; E differs from
-    ``traj.E`` by the kinetic energy of the sliding.
+    ``traj.E`` by :math:`\tfrac12 m(|v_{CM}|^2 - |\omega\times a|^2)`, the
+    kinetic energy of the actual minus that of the rolling motion of the
+    centre of mass.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    traj : SlidingTrajectory
+        A sampled sliding motion (N samples).
 
     Returns
     -------
-    D, lam, E : ndarray, shape (N,)
+    D : ndarray, shape (N,)
+        Routh's integral [kg m²/s].
+    lam : ndarray, shape (N,)
+        Jellett's integral [kg m²/s].
+    E : ndarray, shape (N,)
+        Rolling energy [J].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_inversion(top, np.linspace(0.0, 0.2, 5))
+    >>> D, lam, E = rolling_integrals(top, traj)
+    >>> v_roll = -np.cross(traj.omega, top.R * (top.alpha * traj.e3 - [0, 0, 1]))
+    >>> kinetic = 0.5 * top.m * (np.sum(traj.com_velocity**2, axis=1) - np.sum(v_roll**2, axis=1))
+    >>> bool(np.allclose(lam, traj.lam) and np.allclose(traj.E - E, kinetic, rtol=1e-9, atol=1e-15))
+    True
     """
     return vector_integrals(top, np.hstack([traj.omega, traj.e3]).T)
 
@@ -123,6 +176,10 @@ class WobbleCycles:
         Smallest θ within the cycle [rad].
     period : ndarray, shape (K,)
         ``t_end - t_start`` [s].
+
+    See Also
+    --------
+    wobble_cycles : Makes it.
     """
 
     index: NDArray
@@ -143,18 +200,37 @@ def _parabolic(t: NDArray, y: NDArray, k: NDArray) -> tuple[NDArray, NDArray]:
 
 
 def wobble_cycles(t: ArrayLike, theta: ArrayLike) -> WobbleCycles:
-    r"""Cycles of the wobble of θ(t) on uniformly sampled times.
+    r"""Split θ(t), uniformly sampled, into the cycles of its wobble.
 
     Parameters
     ----------
-    t, theta : array_like, shape (N,)
-        Uniform times [s] and inclination [rad].  The sampling must resolve
-        the wobble (several samples per cycle).
+    t : array_like, shape (N,)
+        Uniformly spaced, increasing times [s], N ≥ 5.
+    theta : array_like, shape (N,)
+        Inclination [rad].  The sampling must resolve the wobble (several
+        samples per cycle).
+
+    Returns
+    -------
+    WobbleCycles
+        K cycles, K + 1 the number of interior local maxima of the samples.
 
     Raises
     ------
     ValueError
-        For mismatched shapes, non-uniform times, or fewer than two maxima.
+        If ``t`` and ``theta`` are not 1-D of the same length at least 5, if
+        ``t`` is not increasing and uniform (to 1e-9 relative), or if θ(t) has
+        fewer than two local maxima.
+
+    Examples
+    --------
+    A cosine of period 0.25 s:
+
+    >>> import numpy as np
+    >>> t = np.linspace(0.0, 1.0, 401)
+    >>> cyc = wobble_cycles(t, 1.0 + 0.1 * np.cos(2 * np.pi * t / 0.25))
+    >>> [round(float(x), 9) for x in cyc.period], [round(float(x), 9) for x in cyc.theta_min]
+    ([0.25, 0.25], [0.9, 0.9])
     """
     t = np.asarray(t, dtype=float)
     y = np.asarray(theta, dtype=float)
@@ -192,9 +268,46 @@ def rolling_nutation(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike
     rounding error below the potential (:math:`E < V(\cos\theta_0)`), E is raised to
     :math:`V(\cos\theta_0)`: θ0 is then itself a turning point.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+    E : array_like
+        Energy [J].
+    theta0 : array_like
+        An inclination of the motion [rad] (clipped into
+        [1e-12, π − 1e-12]); all four broadcast together.
+
     Returns
     -------
-    theta1, theta2, period : ndarray, shape of the broadcast inputs
+    theta1 : ndarray
+        Smaller turning point [rad], the broadcast shape.
+    theta2 : ndarray
+        Larger turning point [rad].
+    period : ndarray
+        Nutation period [s] (``nan`` where θ2 − θ1 < 1e-7).
+
+    See Also
+    --------
+    free_nutation : The same on a frictionless plane.
+
+    Examples
+    --------
+    The quadrature's period is the spacing of the maxima of θ in a
+    simulation (:func:`ttlib.simulation.axis_turning_times`):
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> from ttlib.simulation import axis_turning_times
+    >>> th1, th2, T = rolling_nutation(top, *integrals(top, 0.5, 0.0, 5.0, 30.0), 0.5)
+    >>> round(float(th1), 6), round(float(th2), 9), round(float(T), 6)
+    (0.307874, 0.5, 0.140525)
+    >>> t_max = axis_turning_times(top, [0.5, 0, 0, 0, 5.0, 30.0], 0.3, which="max")
+    >>> bool(np.isclose(np.diff(t_max)[0], T, rtol=1e-8))
+    True
     """
     D, lam, E, th0 = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (D, lam, E, theta0)))
     th0 = np.clip(th0, 1e-12, np.pi - 1e-12)
@@ -246,14 +359,45 @@ def free_nutation(top: "TippeTop", omega: ArrayLike, e3: ArrayLike) -> tuple[NDA
 
     Parameters
     ----------
-    omega, e3 : array_like, shape (K, 3)
-        Angular velocity [rad/s] and symmetry axis, away from the poles.
+    top : TippeTop
+        The top's parameters.
+    omega : array_like, shape (K, 3) or (3,)
+        Angular velocity [rad/s], inertial components.
+    e3 : array_like, shape (K, 3) or (3,)
+        Symmetry axis [-], away from the poles.
 
     Returns
     -------
-    theta1, theta2, period : ndarray, shape (K,)
-        [rad, rad, s]; the period is ``nan`` where θ2 − θ1 < 1e-7 or the quadrature
+    theta1 : ndarray, shape (K,)
+        Smaller turning point [rad].
+    theta2 : ndarray, shape (K,)
+        Larger turning point [rad].
+    period : ndarray, shape (K,)
+        Period [s]; ``nan`` where θ2 − θ1 < 1e-7 or the quadrature
         is not accurate to 1e-6 (an amplitude at the rounding level of :math:`E_f - V_f`).
+
+    Raises
+    ------
+    ValueError
+        If ``omega`` and ``e3`` do not have the same shape (K, 3), or a state
+        is within 1e-6 rad of a pole.
+
+    See Also
+    --------
+    rolling_nutation : The same for the rolling top.
+
+    Examples
+    --------
+    From a state with θ̇ = 0 the present θ is a turning point, and the
+    frictionless top nutates faster and deeper than the rolling one
+    (:func:`rolling_nutation` gives 0.3079 rad and 0.1405 s):
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> y = euler_to_vector([0.5, 0.0, 0.0, 0.0, 5.0, 30.0])
+    >>> th1, th2, T = free_nutation(top, y[:3], y[3:])
+    >>> round(float(th1[0]), 6), round(float(th2[0]), 9), round(float(T[0]), 6)
+    (0.220284, 0.5, 0.127417)
     """
     omega = np.atleast_2d(np.asarray(omega, dtype=float))
     e3 = np.atleast_2d(np.asarray(e3, dtype=float))
@@ -312,11 +456,15 @@ class NutationComparison:
     cycles : WobbleCycles
         The compared cycles.
     D, lam, E : ndarray
-        Rolling integrals at the starting maximum.
+        Rolling integrals at the starting maximum [kg m²/s, kg m²/s, J].
     theta1, theta2, period : ndarray
         The rolling top's turning points [rad] and period [s].
     free_theta1, free_theta2, free_period : ndarray
-        The same for the frictionless plane.
+        The same for the frictionless plane [rad, rad, s].
+
+    See Also
+    --------
+    compare_nutation : Makes it.
     """
 
     cycles: WobbleCycles
@@ -332,32 +480,81 @@ class NutationComparison:
 
     @property
     def period_error(self) -> NDArray:
-        """Relative difference of the observed period from the rolling one, (T_obs − T)/T."""
+        """Relative difference of the observed period from the rolling one, (T_obs − T)/T.
+
+        Returns
+        -------
+        ndarray, shape (K,)
+            [-]
+        """
         return self.cycles.period / self.period - 1.0
 
     @property
     def free_period_error(self) -> NDArray:
-        """Relative difference of the observed period from the frictionless one."""
+        """Relative difference of the observed period from the frictionless one.
+
+        Returns
+        -------
+        ndarray, shape (K,)
+            :math:`T_{obs}/T_f - 1` [-].
+        """
         return self.cycles.period / self.free_period - 1.0
 
     def inside_rolling(self, tol: float = 0.0) -> NDArray:
-        r"""Whether each observed cycle stays within the rolling turning points: :math:`\theta_1 - tol \le \theta_{\min}` and :math:`\theta_{\max} \le \theta_2 + tol` (tol in rad)."""
+        r"""Whether each observed cycle stays within the rolling turning points.
+
+        :math:`\theta_1 - tol \le \theta_{\min}` and :math:`\theta_{\max} \le \theta_2 + tol`,
+        with the maximum that ends the cycle.
+
+        Parameters
+        ----------
+        tol : float, optional
+            Tolerance [rad]; default 0.
+
+        Returns
+        -------
+        ndarray of bool, shape (K,)
+            One verdict per cycle.
+        """
         c = self.cycles
         return (c.theta_min >= self.theta1 - tol) & (c.theta_max_next <= self.theta2 + tol)
 
     def inside_free(self, tol: float = 0.0) -> NDArray:
-        r"""The same with the frictionless turning points."""
+        r"""Whether each observed cycle stays within the frictionless turning points.
+
+        Parameters
+        ----------
+        tol : float, optional
+            Tolerance [rad]; default 0.
+
+        Returns
+        -------
+        ndarray of bool, shape (K,)
+            One verdict per cycle.
+        """
         c = self.cycles
         return (c.theta_min >= self.free_theta1 - tol) & (c.theta_max_next <= self.free_theta2 + tol)
 
     @property
     def min_error(self) -> NDArray:
-        """Observed minimum of θ over the cycle minus the rolling θ1 [rad]."""
+        """Observed minimum of θ over the cycle minus the rolling θ1.
+
+        Returns
+        -------
+        ndarray, shape (K,)
+            [rad]
+        """
         return self.cycles.theta_min - self.theta1
 
     @property
     def free_min_error(self) -> NDArray:
-        """Observed minimum of θ over the cycle minus the frictionless θ1 [rad]."""
+        """Observed minimum of θ over the cycle minus the frictionless θ1.
+
+        Returns
+        -------
+        ndarray, shape (K,)
+            [rad]
+        """
         return self.cycles.theta_min - self.free_theta1
 
 
@@ -365,8 +562,14 @@ def compare_nutation(top: "TippeTop", traj: SlidingTrajectory, n_cycles: int | N
                      t_range: tuple[float, float] | None = None) -> NutationComparison:
     r"""Compare the wobble of a sliding trajectory with the instantaneous nutations.
 
+    Each cycle of :func:`wobble_cycles` (away from the poles) is compared
+    with :func:`rolling_nutation` and :func:`free_nutation` of the state at
+    its starting maximum.
+
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     traj : SlidingTrajectory
         Uniformly sampled, several samples per wobble cycle.
     n_cycles : int, optional
@@ -375,10 +578,16 @@ def compare_nutation(top: "TippeTop", traj: SlidingTrajectory, n_cycles: int | N
     t_range : (float, float), optional
         Only cycles that start in this time interval [s].
 
+    Returns
+    -------
+    NutationComparison
+        The selected cycles and the two predictions.
+
     Raises
     ------
     ValueError
-        For ``n_cycles < 1`` or an empty selection.
+        For ``n_cycles < 1``, an empty selection, and the errors of
+        :func:`wobble_cycles` (non-uniform times, fewer than two maxima).
     """
     cyc = wobble_cycles(traj.t, traj.theta)
     keep = np.ones(cyc.index.size, dtype=bool)
