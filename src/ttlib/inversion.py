@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -60,7 +60,7 @@ INVERSION_THETA0 = 0.1
 
 def simulate_inversion(top: "TippeTop", t: ArrayLike, *, omega3: float = INVERSION_OMEGA3,
                        mu: float = INVERSION_MU, theta0: float = INVERSION_THETA0,
-                       **kwargs) -> SlidingTrajectory:
+                       **kwargs: Any) -> SlidingTrajectory:
     r"""Simulate the sliding top from a fast spin near θ = 0 (axis at rest, rolling start).
 
     Initial state :math:`(\theta_0, 0, 0, 0, 0, \omega_3)`, contact point at rest
