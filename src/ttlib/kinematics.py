@@ -52,7 +52,7 @@ def as_state(y: ArrayLike, n: int, name: str = "y") -> NDArray:
     Returns
     -------
     ndarray, shape (n, ...)
-        ``y`` as a float array (a view when ``y`` is already one).
+        ``y`` as a float array (not copied when it already is one).
 
     Raises
     ------
