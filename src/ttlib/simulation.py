@@ -111,6 +111,14 @@ class Trajectory:
         -------
         ndarray, shape (N, 3)
             :math:`s + a` [m], :math:`a = R(\alpha\hat 3 - \hat z)`.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.5, 201))
+        >>> bool(np.abs(traj.contact_point[:, 2]).max() < 1e-15)
+        True
         """
         return self.com + self._a
 
@@ -190,6 +198,17 @@ class Trajectory:
         int
             The number of interior local maxima of the sampled θ(t) minus
             one, at least 0.
+
+        Examples
+        --------
+        Half a second of a nutation of period 0.1405 s (started at a
+        maximum, which is not interior):
+
+        >>> import numpy as np
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.5, 201))
+        >>> traj.nutation_count()
+        2
         """
         d = np.diff(self.theta)
         return max(int(np.sum((d[:-1] > 0) & (d[1:] <= 0))) - 1, 0)
@@ -206,6 +225,18 @@ class Trajectory:
         ndarray, shape (N, 3)
             :math:`v_A` [m/s]; small (of the order of the sampling error)
             for a rolling motion.
+
+        Examples
+        --------
+        The sampled path rolls: :math:`|v_A|` is a tiny fraction of the speed
+        of the centre of mass.
+
+        >>> import numpy as np
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> traj = simulate(top, [0.5, 0.0, 0.0, 0.0, 5.0, 30.0], np.linspace(0.0, 0.5, 201))
+        >>> v_A = traj.path_contact_velocity()[2:-2]
+        >>> bool(np.abs(v_A).max() < 1e-3 * np.abs(traj.com_velocity).max())
+        True
         """
         v = np.gradient(self.com, self.t, axis=0, edge_order=2)
         return v + np.cross(self.omega, self._a)
