@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import separation as S
-from .separation import V_theta_complex, dV_dtheta  # noqa: F401 - part of the atlas's API
+from .potential import V_theta_complex, d2V_dz2, dV_dtheta, dV_dz, h_ratio  # noqa: F401 - part of the atlas's API
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -512,15 +512,6 @@ def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRo
 
 
 # ----------------------------------------------------------------------------- the cusp surface
-def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
-    r""":math:`h(z) = (\alpha - z)/\sqrt{d(z)}` (dimensionless), so that :math:`I_1\dot\varphi\sin^2\theta = \lambda + h D`.
-
-    Strictly decreasing on [−1, 1]:
-    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
-    without the minus sign).
-    """
-    z = S._check_z(z)
-    return (top.alpha - z) / np.sqrt(S.routh_d(top, z))
 
 
 @dataclass(frozen=True)
@@ -696,35 +687,3 @@ def well_count(top: "TippeTop", D: ArrayLike, lam: ArrayLike, n: int = 2000) -> 
         dV = dV_dtheta(top, th[None, :], Df[sl, None], lf[sl, None])
         out[sl] = ((dV[:, :-1] < 0) & (dV[:, 1:] > 0)).sum(axis=1)
     return out.reshape(D.shape)
-
-
-# ----------------------------------------------------------------------------- convexity in z
-def _V_z_complex(top, z, D, lam):
-    U, k1, k2, k3, q = S._n_form(top, z, (1.0 - z) * (1.0 + z))
-    N = lam + q * D
-    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
-
-
-def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
-    z = S._check_z(z)
-    if np.any(np.abs(z) == 1.0):
-        raise ValueError("dV_dz is defined for |z| < 1 only")
-    h = 1e-30
-    return np.imag(_V_z_complex(top, z + 1j * h, D, lam)) / h
-
-
-def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial^2 V/\partial z^2` [J], vectorised, for −1 < z < 1: the paper's convexity quantity.
-
-    Central differences of the exact (complex-step) :func:`dV_dz` with one
-    Richardson step (relative error ~1e-9 away from the poles).
-    """
-    z = S._check_z(z)
-    if np.any(np.abs(z) == 1.0):
-        raise ValueError("d2V_dz2 is defined for |z| < 1 only")
-    h = 1e-3 * (1.0 - np.abs(z))
-
-    def c(hh):
-        return (dV_dz(top, z + hh, D, lam) - dV_dz(top, z - hh, D, lam)) / (2 * hh)
-    return (4 * c(h / 2) - c(h)) / 3

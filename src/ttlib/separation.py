@@ -1,29 +1,9 @@
-r"""The separation equation of the rolling top: :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
+r"""The quadratures of the separation equation :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
 
-With :math:`z = \cos\theta`, eliminate :math:`\dot\varphi` with Jellett's integral
-and :math:`\omega_3` with Routh's:
-
-.. math::
-
-   \omega_3 = \frac{D}{I_3\sqrt{d(z)}},\qquad
-   \dot\varphi = \frac{N}{I_1(1-z^2)},\quad N = \lambda + (\alpha - z)I_3\omega_3 ,
-
-and the energy {eq}`eq-energy-euler` becomes
-
-.. math::
-
-   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]
-         = \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
-   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}
-      + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
-
-These are derived in :func:`ttlib.symbolic.separation` and checked against it
-in the tests.  At the poles :math:`z = \pm 1` the first bracket term is
-infinite unless :math:`N(\pm1) = 0`, i.e. unless
-:math:`D/\lambda = -\sqrt{d(\pm 1)}/(\alpha\mp 1)` (a vertical rotation is
-possible); there :math:`V(\pm1) = mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))`.
-
-Turning points, the nutation period and the whole motion follow by quadrature.
+The potential V and the coefficient g (with :math:`z = \cos\theta`, D Routh's and λ
+Jellett's integral) are in :mod:`ttlib.potential`.  This module finds the minimum of V,
+the turning points :math:`V = E`, the nutation period and the advance of the angles
+per period, and the whole motion from the integrals, by quadrature.
 """
 from __future__ import annotations
 
@@ -38,6 +18,11 @@ from scipy.integrate import quad
 from scipy.optimize import elementwise
 
 from .integrals import routh_d
+from .potential import (  # noqa: F401 - moved to ttlib.potential, importable from here
+    RATIO_TOL, THETA_GRID, V, V_coefficients, V_theta, V_theta_complex, _check_z, _coefficients,
+    _EPS, _finite, _grid_coefficients, _n_form, _V_core, _V_on_grid, dV_dtheta, g_coeff,
+    vertical_ratio,
+)
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -48,196 +33,15 @@ __all__ = [
     "Motion", "THETA_GRID", "rates", "V_theta_complex", "dV_dtheta",
 ]
 
-_EPS = np.finfo(float).eps
-#: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
-RATIO_TOL = 1e-12
 #: turning points closer than this to a pole [rad] are reported as the pole
 POLE_SNAP = 1e-9
-
-
-def _grid() -> NDArray:
-    """θ grid for bracketing: uniform in the interior, geometric towards both poles."""
-    near = np.geomspace(1e-9, 0.02, 40)
-    mid = np.linspace(0.02, np.pi - 0.02, 241)
-    return np.unique(np.concatenate([near, mid, np.pi - near]))
-
-
-#: The θ grid used to bracket minima and turning points (rad).
-THETA_GRID: NDArray = _grid()
-
-
-def _finite(name: str, x: ArrayLike) -> NDArray:
-    arr = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
-    return arr
-
-
-def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
-    r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
-
-    :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
-    (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
-    """
-    z = _check_z(z)
-    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
-
-
-def _check_z(z: ArrayLike) -> NDArray:
-    z = _finite("z", z)
-    if np.any(np.abs(z) > 1.0):
-        raise ValueError("z = cos(theta) must lie in [-1, 1]")
-    return z
 
 
 def _omega3(top: "TippeTop", z: NDArray, D: NDArray) -> NDArray:
     return D / (top.I3 * np.sqrt(routh_d(top, z)))
 
 
-def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
-
-    Parameters
-    ----------
-    z : array_like
-        :math:`\cos\theta`, in [-1, 1].
-    D, lam : array_like
-        Routh's and Jellett's integrals [kg m²/s].
-
-    Returns
-    -------
-    ndarray
-        ``+inf`` at ``z = ±1`` unless ``D/lam`` is the vertical-rotation ratio
-        of that pole (to relative tolerance ``RATIO_TOL``), where the finite
-        limit is returned.
-    """
-    z = _check_z(z)
-    D = _finite("D", D)
-    lam = _finite("lam", lam)
-    z, D, lam = np.broadcast_arrays(z, D, lam)
-    out = _V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
-    return out[()] if out.ndim == 0 else out
-
-
-def _V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
-    """V without validation, from z and s2 = 1 - z² (given separately: near the poles
-    sin²θ is accurate where 1 - cos²θ is not), in the floating type of ``z``
-    (also ``numpy.longdouble``)."""
-    one = np.ones_like(z)
-    al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
-    beta, gamma = top.beta * one, top.gamma * one
-    A = al - z
-    d = gamma + beta * A**2 + beta * gamma * s2
-    w3 = D / (I3 * np.sqrt(d))
-    N = lam + A * I3 * w3
-    mR2 = top.m * top.R**2 * one
-    pole = s2 == 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        first = (mR2 * A**2 + I1) * N**2 / (I1**2 * s2)
-    on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * I3 * w3))
-    first = np.where(pole, np.where(on_ratio, 0.0, np.inf), first)
-    return top.mgR * one * (1.0 - al * z) + 0.5 * (
-        first + 2.0 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2)
-
-
-def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ [rad]; θ = 0, π map exactly to z = ±1."""
-    theta = _finite("theta", theta)
-    if np.any((theta < 0) | (theta > np.pi)):
-        raise ValueError("theta must lie in [0, pi]")
-    theta, D, lam = np.broadcast_arrays(theta, _finite("D", D), _finite("lam", lam))
-    z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
-    s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
-    out = _V_core(top, z, s2, D, lam)
-    return out[()] if out.ndim == 0 else out
-
-
-def vertical_ratio(top: "TippeTop", pole: int) -> float:
-    r"""The ratio :math:`D/\lambda` of the vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
-
-    :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
-    rotation at θ = 0 has λ = 0 and the ratio is infinite.
-    """
-    if pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
-    denom = top.alpha - pole
-    if denom == 0.0:
-        return float(np.inf)
-    return float(-np.sqrt(routh_d(top, float(pole))) / denom)
-
-
 # ----------------------------------------------------------------------------- minimum
-def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
-    r"""V as a quadratic form in (λ, D): :math:`V = U(z) + a(z)\lambda^2 + b(z)\lambda D + c(z)D^2`.
-
-    With :math:`p = 1/(I_3\sqrt d)`, :math:`q = (\alpha - z)/\sqrt d`,
-    :math:`k_1 = (mR^2(\alpha-z)^2 + I_1)/(I_1^2(1-z^2))`, :math:`k_2 = 2mR^2(\alpha-z)p/I_1`,
-    :math:`k_3 = (mR^2(1-z^2) + I_3)p^2`:
-    :math:`U = mgR(1-\alpha z)`, :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`,
-    :math:`c = (k_1q^2 + k_2q + k_3)/2`.  Only for :math:`|z| < 1`.
-
-    Returns
-    -------
-    U, a, b, c : ndarray
-        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)]
-    """
-    z = _check_z(z)
-    if np.any(np.abs(z) == 1.0):
-        raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
-    return _coefficients(top, z, (1.0 - z) * (1.0 + z))
-
-
-def _coefficients(top, z, s2):
-    d = top.gamma + top.beta * (top.alpha - z) ** 2 + top.beta * top.gamma * s2
-    A = top.alpha - z
-    mR2 = top.m * top.R**2
-    p = 1.0 / (top.I3 * np.sqrt(d))
-    q = A / np.sqrt(d)
-    k1 = (mR2 * A**2 + top.I1) / (top.I1**2 * s2)
-    k2 = 2.0 * mR2 * A * p / top.I1
-    k3 = (mR2 * s2 + top.I3) * p**2
-    return top.mgR * (1.0 - top.alpha * z), 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
-
-
-def _n_form(top: "TippeTop", z, s2):
-    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
-
-    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
-    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
-    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
-    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
-    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
-    Works for complex z, s2 (complex-step derivatives).
-    """
-    A = top.alpha - z
-    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
-    mR2 = top.m * top.R**2
-    p = 1.0 / (top.I3 * np.sqrt(d))
-    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
-            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
-
-
-@lru_cache(maxsize=32)
-def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, ...]:
-    return _n_form(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
-
-
-def _V_on_grid(top, D, lam, grid):
-    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size).
-
-    In the N form (:func:`_n_form`), accurate to rounding next to the poles also on
-    the vertical-rotation lines (the expanded quadratic form is not).
-    """
-    D = np.asarray(D, float)[..., None]
-    lam = np.asarray(lam, float)[..., None]
-    U, k1, k2, k3, q = _grid_coefficients(top)
-    N = lam + q * D
-    inner = U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
-    north = V(top, 1.0, D, lam)
-    south = V(top, -1.0, D, lam)
-    return np.concatenate([north, inner, south], axis=-1)
-
-
 def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray, NDArray]:
     r"""The global minimum of :math:`V(\cos\theta, D, \lambda)` over θ ∈ [0, π], vectorised.
 
@@ -309,21 +113,6 @@ def _check_energy(top, D, lam, E, theta0):
         raise ValueError("theta0 is not in the allowed region V(cos theta0) <= E")
     theta0 = th_min
     return theta0
-
-
-def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    """V(cos θ, D, λ) for complex θ (the N form of :func:`_n_form`, analytically continued), for complex-step derivatives."""
-    theta = np.asarray(theta, dtype=complex)
-    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
-    N = lam + q * D
-    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
-
-
-def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step, :math:`\mathrm{Im}\,V(\theta + ih)/h` (exact to rounding; 0 < θ < π)."""
-    h = 1e-30
-    theta = np.asarray(theta, dtype=float)
-    return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
 
 
 def _inside_the_band(top, D, lam, E, theta0):

@@ -1,0 +1,288 @@
+r"""The effective potential of the rolling top: :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
+
+With :math:`z = \cos\theta`, eliminate :math:`\dot\varphi` with Jellett's integral
+and :math:`\omega_3` with Routh's:
+
+.. math::
+
+   \omega_3 = \frac{D}{I_3\sqrt{d(z)}},\qquad
+   \dot\varphi = \frac{N}{I_1(1-z^2)},\quad N = \lambda + (\alpha - z)I_3\omega_3 ,
+
+and the energy becomes
+
+.. math::
+
+   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]
+         = \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
+   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}
+      + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
+
+These are derived in :func:`ttlib.symbolic.separation` and checked against it
+in the tests.  At the poles :math:`z = \pm 1` the first bracket term is
+infinite unless :math:`N(\pm1) = 0`, i.e. unless
+:math:`D/\lambda = -\sqrt{d(\pm 1)}/(\alpha\mp 1)` (a vertical rotation is
+possible); there :math:`V(\pm1) = mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))`.
+
+This module holds the formulas of g and V (and of its coefficients and
+derivatives); the quadratures over V are in :mod:`ttlib.separation`, the
+phase-space atlas built on it in :mod:`ttlib.atlas`.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .integrals import routh_d
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = [
+    "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "THETA_GRID", "RATIO_TOL",
+    "V_theta_complex", "dV_dtheta", "h_ratio", "dV_dz", "d2V_dz2",
+]
+
+
+_EPS = np.finfo(float).eps
+
+
+#: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
+RATIO_TOL = 1e-12
+
+
+def _grid() -> NDArray:
+    """θ grid for bracketing: uniform in the interior, geometric towards both poles."""
+    near = np.geomspace(1e-9, 0.02, 40)
+    mid = np.linspace(0.02, np.pi - 0.02, 241)
+    return np.unique(np.concatenate([near, mid, np.pi - near]))
+
+
+#: The θ grid used to bracket minima and turning points (rad).
+THETA_GRID: NDArray = _grid()
+
+
+def _finite(name: str, x: ArrayLike) -> NDArray:
+    arr = np.asarray(x, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
+
+    :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
+    (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
+    """
+    z = _check_z(z)
+    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
+
+
+def _check_z(z: ArrayLike) -> NDArray:
+    z = _finite("z", z)
+    if np.any(np.abs(z) > 1.0):
+        raise ValueError("z = cos(theta) must lie in [-1, 1]")
+    return z
+
+
+def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
+
+    Parameters
+    ----------
+    z : array_like
+        :math:`\cos\theta`, in [-1, 1].
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s].
+
+    Returns
+    -------
+    ndarray
+        ``+inf`` at ``z = ±1`` unless ``D/lam`` is the vertical-rotation ratio
+        of that pole (to relative tolerance ``RATIO_TOL``), where the finite
+        limit is returned.
+    """
+    z = _check_z(z)
+    D = _finite("D", D)
+    lam = _finite("lam", lam)
+    z, D, lam = np.broadcast_arrays(z, D, lam)
+    out = _V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def _V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
+    """V without validation, from z and s2 = 1 - z² (given separately: near the poles
+    sin²θ is accurate where 1 - cos²θ is not), in the floating type of ``z``
+    (also ``numpy.longdouble``)."""
+    one = np.ones_like(z)
+    al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
+    beta, gamma = top.beta * one, top.gamma * one
+    A = al - z
+    d = gamma + beta * A**2 + beta * gamma * s2
+    w3 = D / (I3 * np.sqrt(d))
+    N = lam + A * I3 * w3
+    mR2 = top.m * top.R**2 * one
+    pole = s2 == 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = (mR2 * A**2 + I1) * N**2 / (I1**2 * s2)
+    on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * I3 * w3))
+    first = np.where(pole, np.where(on_ratio, 0.0, np.inf), first)
+    return top.mgR * one * (1.0 - al * z) + 0.5 * (
+        first + 2.0 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2)
+
+
+def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ [rad]; θ = 0, π map exactly to z = ±1."""
+    theta = _finite("theta", theta)
+    if np.any((theta < 0) | (theta > np.pi)):
+        raise ValueError("theta must lie in [0, pi]")
+    theta, D, lam = np.broadcast_arrays(theta, _finite("D", D), _finite("lam", lam))
+    z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
+    s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
+    out = _V_core(top, z, s2, D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def vertical_ratio(top: "TippeTop", pole: int) -> float:
+    r"""The ratio :math:`D/\lambda` of the vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
+
+    :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
+    rotation at θ = 0 has λ = 0 and the ratio is infinite.
+    """
+    if pole not in (1, -1):
+        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    denom = top.alpha - pole
+    if denom == 0.0:
+        return float(np.inf)
+    return float(-np.sqrt(routh_d(top, float(pole))) / denom)
+
+
+def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    r"""V as a quadratic form in (λ, D): :math:`V = U(z) + a(z)\lambda^2 + b(z)\lambda D + c(z)D^2`.
+
+    With :math:`p = 1/(I_3\sqrt d)`, :math:`q = (\alpha - z)/\sqrt d`,
+    :math:`k_1 = (mR^2(\alpha-z)^2 + I_1)/(I_1^2(1-z^2))`, :math:`k_2 = 2mR^2(\alpha-z)p/I_1`,
+    :math:`k_3 = (mR^2(1-z^2) + I_3)p^2`:
+    :math:`U = mgR(1-\alpha z)`, :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`,
+    :math:`c = (k_1q^2 + k_2q + k_3)/2`.  Only for :math:`|z| < 1`.
+
+    Returns
+    -------
+    U, a, b, c : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)]
+    """
+    z = _check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
+    return _coefficients(top, z, (1.0 - z) * (1.0 + z))
+
+
+def _coefficients(top, z, s2):
+    d = top.gamma + top.beta * (top.alpha - z) ** 2 + top.beta * top.gamma * s2
+    A = top.alpha - z
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    q = A / np.sqrt(d)
+    k1 = (mR2 * A**2 + top.I1) / (top.I1**2 * s2)
+    k2 = 2.0 * mR2 * A * p / top.I1
+    k3 = (mR2 * s2 + top.I3) * p**2
+    return top.mgR * (1.0 - top.alpha * z), 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
+
+
+def _n_form(top: "TippeTop", z, s2):
+    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
+
+    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
+    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
+    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
+    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
+    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
+    Works for complex z, s2 (complex-step derivatives).
+    """
+    A = top.alpha - z
+    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
+            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
+
+
+@lru_cache(maxsize=32)
+def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, ...]:
+    return _n_form(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
+
+
+def _V_on_grid(top, D, lam, grid):
+    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size).
+
+    In the N form (:func:`_n_form`), accurate to rounding next to the poles also on
+    the vertical-rotation lines (the expanded quadratic form is not).
+    """
+    D = np.asarray(D, float)[..., None]
+    lam = np.asarray(lam, float)[..., None]
+    U, k1, k2, k3, q = _grid_coefficients(top)
+    N = lam + q * D
+    inner = U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+    north = V(top, 1.0, D, lam)
+    south = V(top, -1.0, D, lam)
+    return np.concatenate([north, inner, south], axis=-1)
+
+
+def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    """V(cos θ, D, λ) for complex θ (the N form of :func:`_n_form`, analytically continued), for complex-step derivatives."""
+    theta = np.asarray(theta, dtype=complex)
+    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
+def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step, :math:`\mathrm{Im}\,V(\theta + ih)/h` (exact to rounding; 0 < θ < π)."""
+    h = 1e-30
+    theta = np.asarray(theta, dtype=float)
+    return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
+
+
+def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r""":math:`h(z) = (\alpha - z)/\sqrt{d(z)}` (dimensionless), so that :math:`I_1\dot\varphi\sin^2\theta = \lambda + h D`.
+
+    Strictly decreasing on [−1, 1]:
+    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
+    without the minus sign).
+    """
+    z = _check_z(z)
+    return (top.alpha - z) / np.sqrt(routh_d(top, z))
+
+
+def _V_z_complex(top, z, D, lam):
+    U, k1, k2, k3, q = _n_form(top, z, (1.0 - z) * (1.0 + z))
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
+def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
+    z = _check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("dV_dz is defined for |z| < 1 only")
+    h = 1e-30
+    return np.imag(_V_z_complex(top, z + 1j * h, D, lam)) / h
+
+
+def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial^2 V/\partial z^2` [J], vectorised, for −1 < z < 1: the paper's convexity quantity.
+
+    Central differences of the exact (complex-step) :func:`dV_dz` with one
+    Richardson step (relative error ~1e-9 away from the poles).
+    """
+    z = _check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("d2V_dz2 is defined for |z| < 1 only")
+    h = 1e-3 * (1.0 - np.abs(z))
+
+    def c(hh):
+        return (dV_dz(top, z + hh, D, lam) - dV_dz(top, z - hh, D, lam)) / (2 * hh)
+    return (4 * c(h / 2) - c(h)) / 3
