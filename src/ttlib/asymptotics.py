@@ -56,6 +56,8 @@ import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from .validation import check_mu, check_pole
+
 if TYPE_CHECKING:  # pragma: no cover
     from .sliding import SlidingTrajectory
     from .top import TippeTop
@@ -64,19 +66,6 @@ __all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sl
            "pole_wobble_period", "growth_rate", "perturbed_vertical_spins", "final_inclinations",
            "vertical_spin_lambda", "vertical_spin_threshold", "inverted_spin_threshold",
            "tumbling_states", "tumbling_inclination", "tumbling_eigenvalues", "tumbling_growth_rate", "asymptotic_inclination", "vertical_spin_state"]
-
-
-def _check_pole(pole: int) -> int:
-    if isinstance(pole, bool) or pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
-    return int(pole)
-
-
-def _check_mu(mu: float) -> float:
-    mu = float(mu)
-    if not np.isfinite(mu) or mu < 0:
-        raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
-    return mu
 
 
 # ----------------------------------------------------------------------------- linearisation
@@ -111,7 +100,7 @@ def symbolic_linearisation(pole: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, s
     symbols : dict
         ``m, R, alpha, I1, I3, g, mu, omega3``.
     """
-    pole = _check_pole(pole)
+    pole = check_pole(pole)
     m, R, al, I1, I3, g, mu = sp.symbols("m R alpha I_1 I_3 g mu", positive=True)
     w3 = sp.Symbol("omega_3", real=True)
     ex, ey, wx, wy, vx, vy = X = sp.symbols("e_x e_y omega_x omega_y v_x v_y", real=True)
@@ -172,8 +161,8 @@ def linearised_sliding_matrix(top: "TippeTop", omega3: ArrayLike, pole: int, mu:
     -------
     ndarray, shape S + (3, 3), complex
     """
-    pole = _check_pole(pole)
-    mu = _check_mu(mu)
+    pole = check_pole(pole)
+    mu = check_mu(mu)
     w = np.asarray(omega3, dtype=float)[..., None, None]
     if not np.all(np.isfinite(w)):
         raise ValueError("omega3 must be finite")
@@ -223,7 +212,7 @@ def vertical_spin_lambda(top: "TippeTop", omega3: ArrayLike, pole: int) -> NDArr
     θ = 0 (``pole=+1``): :math:`(1-\alpha)I_3\omega_3`; θ = π (``pole=-1``):
     :math:`-(1+\alpha)I_3\omega_3`.  Vectorised over ``omega3``.
     """
-    pole = _check_pole(pole)
+    pole = check_pole(pole)
     return -(top.alpha - pole) * top.I3 * np.asarray(omega3, dtype=float)
 
 
@@ -236,7 +225,7 @@ def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
     change of stability: θ = 0 stable for every spin if γ ≤ 1 − α, θ = π
     unstable for every spin if γ ≥ 1 + α).
     """
-    pole = _check_pole(pole)
+    pole = check_pole(pole)
     den = top.gamma - 1.0 + top.alpha if pole == 1 else 1.0 + top.alpha - top.gamma
     if den <= 0.0:
         return float(np.inf)
@@ -258,7 +247,7 @@ def vertical_spin_state(top: "TippeTop", pole: int, lam: float, tilt: float) -> 
     -------
     ndarray, shape (6,)
     """
-    pole = _check_pole(pole)
+    pole = check_pole(pole)
     tilt = float(tilt)
     if not 0.0 < tilt < np.pi / 2:
         raise ValueError(f"tilt must lie in (0, pi/2), got {tilt!r}")
@@ -332,7 +321,7 @@ def tumbling_eigenvalues(top: "TippeTop", theta: float, mu: float, rel_step: flo
     """
     from .kinematics import euler_to_vector
     from .sliding import sliding_kernel
-    mu = _check_mu(mu)
+    mu = check_mu(mu)
     theta = float(theta)
     if not 0.0 < theta < np.pi:
         raise ValueError(f"theta must lie strictly between 0 and pi, got {theta!r}")

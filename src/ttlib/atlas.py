@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import separation as S
+from .validation import check_finite
 from .potential import V_theta_complex, d2V_dz2, dV_dtheta, dV_dz, h_ratio  # noqa: F401 - part of the atlas's API
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -152,8 +153,8 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
     of V: the two lowest grid minima (:data:`ATLAS_GRID`) are polished and the
     lower kept; on a vertical-rotation line the pole itself is a candidate.
     """
-    D = S._finite("D", D)
-    lam = S._finite("lam", lam)
+    D = check_finite("D", D)
+    lam = check_finite("lam", lam)
     D, lam = np.broadcast_arrays(D, lam)
     shape = D.shape
     Df, lf = D.ravel().astype(float), lam.ravel().astype(float)
@@ -201,8 +202,8 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
     Where V has two wells, the lower one is on the minimal surface and the
     other is a second branch of precessions with the same (D, λ).
     """
-    D = float(S._finite("D", D))
-    lam = float(S._finite("lam", lam))
+    D = float(check_finite("D", D))
+    lam = float(check_finite("lam", lam))
     order, vals = _candidates(top, np.array([D]), np.array([lam]), ATLAS_GRID.size)
     g = ATLAS_GRID
     out = []
@@ -272,7 +273,7 @@ def net_precession(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) 
         Below the minimal surface, on it (a precession has no nutation period), or
         for a motion through a pole (φ is undefined there).
     """
-    D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
+    D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     E_min, th_min = minimal_surface(top, D, lam)
     scale = np.maximum(np.abs(E_min), top.mgR)
     if np.any(E <= E_min + 1e-9 * scale):
@@ -342,7 +343,7 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
     ValueError
         If a triple lies below the minimal surface (no motion has it).
     """
-    D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
+    D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     shape = D.shape
     D, lam, E = D.ravel(), lam.ravel(), E.ravel()
     E_min, th_min = (np.atleast_1d(x) for x in minimal_surface(top, D, lam))
@@ -431,7 +432,7 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
     lam : array_like
         Jellett's λ [kg m²/s].
     """
-    lam = S._finite("lam", lam)
+    lam = check_finite("lam", lam)
     r = S.vertical_ratio(top, pole)
     if not np.isfinite(r):
         raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
@@ -500,7 +501,7 @@ class VerticalRotations:
 
 def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRotations:
     r"""The vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``) with Jellett's λ = ``lam``."""
-    lam = np.asarray(S._finite("lam", lam), dtype=float)
+    lam = np.asarray(check_finite("lam", lam), dtype=float)
     r = S.vertical_ratio(top, pole)
     if not np.isfinite(r):
         raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
@@ -550,7 +551,7 @@ def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
     """
     from scipy.optimize import elementwise
 
-    D, lam = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam))
+    D, lam = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam))
     h_top, h_bottom = float(h_ratio(top, 1.0)), float(h_ratio(top, -1.0))
     with np.errstate(divide="ignore", invalid="ignore"):
         target = np.where(D != 0, -lam / np.where(D != 0, D, 1.0), np.inf)
@@ -648,7 +649,7 @@ def kind_map(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> NDA
     Unlike :func:`classify`, triples below the minimal surface are not an error
     here but code 0, so that a whole (D, λ) plane at fixed E can be mapped.
     """
-    D, lam, E = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam), S._finite("E", E))
+    D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     E_min, th_min = (np.asarray(x) for x in minimal_surface(top, D, lam))
     scale = np.maximum(np.abs(E_min), top.mgR)
     ok = E >= E_min - 1e-9 * scale
@@ -674,7 +675,7 @@ def well_count(top: "TippeTop", D: ArrayLike, lam: ArrayLike, n: int = 2000) -> 
     about ``n`` points in (0, π), geometric towards the poles down to 1e-7 rad.
     A minimum *at* a pole (on a vertical-rotation line) is not counted.
     """
-    D, lam = np.broadcast_arrays(S._finite("D", D), S._finite("lam", lam))
+    D, lam = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam))
     if int(n) < 100:
         raise ValueError(f"n must be at least 100, got {n!r}")
     near = np.geomspace(1e-7, 1e-2, int(n) // 10)

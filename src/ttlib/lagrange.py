@@ -128,7 +128,7 @@ from scipy.special import ellipj, elliprf, elliprj
 from .kinematics import (POLE_TOLERANCE, as_initial_state, as_state, euler_to_vector, orientation_state,
                          require_off_pole)
 from .simulation import ATOL, RTOL, check_times, sample_path, solve
-from .top import _check_real
+from .validation import check_angle, check_finite, check_real, check_scalar
 
 __all__ = ["LagrangeTop", "LagrangeTrajectory", "CUSP_RTOL", "STEADY_RTOL"]
 
@@ -285,23 +285,6 @@ class _Orbit:
         return Ip, Iq
 
 
-def _scalar(name: str, value: object) -> float:
-    """``_check_real`` that also accepts 0-d arrays (as returned by :meth:`LagrangeTop.integrals`)."""
-    if isinstance(value, np.ndarray) and value.ndim == 0:
-        value = value.item()
-    return _check_real(name, value)
-
-
-def _finite(names: tuple[str, ...], values: tuple) -> list[NDArray]:
-    out = []
-    for name, v in zip(names, values):
-        arr = np.asarray(v, dtype=float)
-        if not np.all(np.isfinite(arr)):
-            raise ValueError(f"{name} must be finite, got {v!r}")
-        out.append(arr)
-    return out
-
-
 def _root(f, a: float, b: float, fa: float, fb: float) -> float:
     """A root of ``f`` in [a, b] given the (sign-correct) end values ``fa``, ``fb``."""
     if fa == 0.0:
@@ -348,7 +331,7 @@ class LagrangeTop:
 
     def __post_init__(self) -> None:
         for name in ("I1", "I3", "Mgl"):
-            object.__setattr__(self, name, _check_real(name, getattr(self, name)))
+            object.__setattr__(self, name, check_real(name, getattr(self, name)))
         for name in ("I1", "I3"):
             if getattr(self, name) <= 0.0:
                 raise ValueError(f"{name} must be positive, got {getattr(self, name)!r}")
@@ -381,7 +364,7 @@ class LagrangeTop:
         ValueError
             If an input is not finite.
         """
-        th, thd, phd, w3 = np.broadcast_arrays(*_finite(("theta", "theta_dot", "phi_dot", "omega3"),
+        th, thd, phd, w3 = np.broadcast_arrays(*map(check_finite, ("theta", "theta_dot", "phi_dot", "omega3"),
                                                         (theta, theta_dot, phi_dot, omega3)))
         s2, c = np.sin(th) ** 2, np.cos(th)
         L3 = self.I3 * w3
@@ -441,7 +424,7 @@ class LagrangeTop:
         ValueError
             If an input is not finite.
         """
-        th, L3, Lz = np.broadcast_arrays(*_finite(("theta", "L3", "Lz"), (theta, L3, Lz)))
+        th, L3, Lz = np.broadcast_arrays(*map(check_finite, ("theta", "L3", "Lz"), (theta, L3, Lz)))
         p = 2.0 * np.sin(0.5 * th) ** 2          # 1 - cos(theta), accurate near theta = 0
         q = 2.0 * np.cos(0.5 * th) ** 2          # 1 + cos(theta), accurate near theta = pi
         a, b = 0.5 * (Lz - L3), 0.5 * (Lz + L3)
@@ -454,7 +437,7 @@ class LagrangeTop:
 
     # ============================================================ the cubic f(u)
     def _check_LE(self, L3, Lz, E) -> tuple[float, float, float]:
-        return _scalar("L3", L3), _scalar("Lz", Lz), _scalar("E", E)
+        return check_scalar("L3", L3), check_scalar("Lz", Lz), check_scalar("E", E)
 
     def cubic(self, L3: float, Lz: float, E: float) -> tuple[NDArray, NDArray]:
         r"""The polynomial :math:`f(u) = \dot u^2`, :math:`u = \cos\theta`, and its real roots.
@@ -1027,7 +1010,7 @@ class LagrangeTop:
             or a non-positive ``rtol``.
         """
         L3, Lz, E = self._check_LE(L3, Lz, E)
-        rtol = _check_real("rtol", rtol)
+        rtol = check_real("rtol", rtol)
         if rtol <= 0.0:
             raise ValueError(f"rtol must be positive, got {rtol!r}")
         if L3 == 0.0 and Lz == 0.0:
@@ -1061,8 +1044,8 @@ class LagrangeTop:
         ValueError
             If ``theta`` is not 0 or π, or ``omega3`` is not finite.
         """
-        omega3 = _check_real("omega3", omega3)
-        theta = _check_real("theta", theta)
+        omega3 = check_real("omega3", omega3)
+        theta = check_real("theta", theta)
         if theta not in (0.0, math.pi):
             raise ValueError(f"theta must be 0 or pi for a vertical rotation, got {theta!r}")
         return np.array([theta, 0.0, 0.0, 0.0, 0.0, omega3])
@@ -1074,7 +1057,7 @@ class LagrangeTop:
         :math:`L_3^2 > -4I_1Mgl`: :math:`\omega_c = 2\sqrt{\pm I_1Mgl}/I_3`, or 0
         when the vertical is below the pivot (always stable).
         """
-        theta = _check_real("theta", theta)
+        theta = check_real("theta", theta)
         if theta not in (0.0, math.pi):
             raise ValueError(f"theta must be 0 or pi for a vertical rotation, got {theta!r}")
         k = self.I1 * self.Mgl * (1.0 if theta == 0.0 else -1.0)
@@ -1088,19 +1071,10 @@ class LagrangeTop:
         θ = π: :math:`L_3^2 > -4I_1Mgl`.  At equality the vertical is marginal
         (returns ``False``); a free top (:math:`Mgl = 0`) needs :math:`L_3 \ne 0`.
         """
-        omega3 = _check_real("omega3", omega3)
+        omega3 = check_real("omega3", omega3)
         self.critical_spin(theta)       # validates theta
         sign = 1.0 if theta == 0.0 else -1.0
         return (self.I3 * omega3) ** 2 > 4.0 * self.I1 * self.Mgl * sign
-
-    @staticmethod
-    def _check_theta(name: str, theta: float, open_: bool) -> float:
-        theta = _check_real(name, theta)
-        if open_ and not 0.0 < theta < math.pi:
-            raise ValueError(f"{name} must lie strictly between 0 and pi, got {theta!r}")
-        if not open_ and not 0.0 <= theta <= math.pi:
-            raise ValueError(f"{name} must lie in [0, pi], got {theta!r}")
-        return theta
 
     def planar_pendulum(self, theta0: float, theta_dot0: float, phi0: float = 0.0) -> NDArray:
         r"""Euler state of a planar pendulum, :math:`L_3 = L_z = 0`: ``(theta0, phi0, 0, theta_dot0, 0, 0)``.
@@ -1109,9 +1083,9 @@ class LagrangeTop:
         through a pole — φ jumps by π there — so :meth:`exact_motion` does not
         cover it).
         """
-        theta0 = self._check_theta("theta0", theta0, False)
-        return np.array([theta0, _check_real("phi0", phi0), 0.0,
-                         _check_real("theta_dot0", theta_dot0), 0.0, 0.0])
+        theta0 = check_angle("theta0", theta0, False)
+        return np.array([theta0, check_real("phi0", phi0), 0.0,
+                         check_real("theta_dot0", theta_dot0), 0.0, 0.0])
 
     def spherical_pendulum(self, theta0: float, theta_dot0: float, phi_dot0: float,
                            phi0: float = 0.0) -> NDArray:
@@ -1120,9 +1094,9 @@ class LagrangeTop:
         Returns ``(theta0, phi0, 0, theta_dot0, phi_dot0, 0)``; then
         :math:`L_z = I_1\dot\varphi\sin^2\theta`.
         """
-        theta0 = self._check_theta("theta0", theta0, False)
-        return np.array([theta0, _check_real("phi0", phi0), 0.0,
-                         _check_real("theta_dot0", theta_dot0), _check_real("phi_dot0", phi_dot0), 0.0])
+        theta0 = check_angle("theta0", theta0, False)
+        return np.array([theta0, check_real("phi0", phi0), 0.0,
+                         check_real("theta_dot0", theta_dot0), check_real("phi_dot0", phi_dot0), 0.0])
 
     def precession_rates(self, theta0: float, omega3: float) -> tuple[float, ...]:
         r"""The rates φ̇ [rad/s] of steady precession at θ ≡ ``theta0`` with spin ``omega3``.
@@ -1152,8 +1126,8 @@ class LagrangeTop:
             (the message gives the discriminant), or if no rate or every rate
             solves the equation (:math:`\cos\theta_0 = 0`, :math:`\omega_3 = 0`).
         """
-        theta0 = self._check_theta("theta0", theta0, True)
-        omega3 = _check_real("omega3", omega3)
+        theta0 = check_angle("theta0", theta0, True)
+        omega3 = check_real("omega3", omega3)
         cos0 = math.cos(theta0)
         a = self.I1 * cos0 if abs(cos0) >= POLE_TOLERANCE else 0.0     # numpy.pi/2 is the equator
         b = -self.I3 * omega3
@@ -1192,5 +1166,5 @@ class LagrangeTop:
         if which == "fast" and len(rates) < 2:
             raise ValueError("at theta0 = pi/2 only the slow precession exists")
         rate = rates[0] if which == "slow" else rates[1]
-        return np.array([float(theta0), _check_real("phi0", phi0), _check_real("psi0", psi0),
+        return np.array([float(theta0), check_real("phi0", phi0), check_real("psi0", psi0),
                          0.0, rate, float(omega3)])

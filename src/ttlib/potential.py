@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .integrals import routh_d
+from .validation import check_finite, check_pole, check_z
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -63,30 +64,14 @@ def _grid() -> NDArray:
 #: The θ grid used to bracket minima and turning points (rad).
 THETA_GRID: NDArray = _grid()
 
-
-def _finite(name: str, x: ArrayLike) -> NDArray:
-    arr = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
-    return arr
-
-
 def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
     r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
 
     :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
     (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
     """
-    z = _check_z(z)
+    z = check_z(z)
     return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
-
-
-def _check_z(z: ArrayLike) -> NDArray:
-    z = _finite("z", z)
-    if np.any(np.abs(z) > 1.0):
-        raise ValueError("z = cos(theta) must lie in [-1, 1]")
-    return z
-
 
 def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
@@ -105,9 +90,9 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
         of that pole (to relative tolerance ``RATIO_TOL``), where the finite
         limit is returned.
     """
-    z = _check_z(z)
-    D = _finite("D", D)
-    lam = _finite("lam", lam)
+    z = check_z(z)
+    D = check_finite("D", D)
+    lam = check_finite("lam", lam)
     z, D, lam = np.broadcast_arrays(z, D, lam)
     out = _V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
     return out[()] if out.ndim == 0 else out
@@ -136,10 +121,10 @@ def _V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) 
 
 def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r""":math:`V(\cos\theta, D, \lambda)` as a function of θ [rad]; θ = 0, π map exactly to z = ±1."""
-    theta = _finite("theta", theta)
+    theta = check_finite("theta", theta)
     if np.any((theta < 0) | (theta > np.pi)):
         raise ValueError("theta must lie in [0, pi]")
-    theta, D, lam = np.broadcast_arrays(theta, _finite("D", D), _finite("lam", lam))
+    theta, D, lam = np.broadcast_arrays(theta, check_finite("D", D), check_finite("lam", lam))
     z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
     s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
     out = _V_core(top, z, s2, D, lam)
@@ -152,8 +137,7 @@ def vertical_ratio(top: "TippeTop", pole: int) -> float:
     :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
     rotation at θ = 0 has λ = 0 and the ratio is infinite.
     """
-    if pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    pole = check_pole(pole)
     denom = top.alpha - pole
     if denom == 0.0:
         return float(np.inf)
@@ -174,7 +158,7 @@ def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDA
     U, a, b, c : ndarray
         [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)]
     """
-    z = _check_z(z)
+    z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
     return _coefficients(top, z, (1.0 - z) * (1.0 + z))
@@ -253,7 +237,7 @@ def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
     :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
     without the minus sign).
     """
-    z = _check_z(z)
+    z = check_z(z)
     return (top.alpha - z) / np.sqrt(routh_d(top, z))
 
 
@@ -265,7 +249,7 @@ def _V_z_complex(top, z, D, lam):
 
 def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
-    z = _check_z(z)
+    z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("dV_dz is defined for |z| < 1 only")
     h = 1e-30
@@ -278,7 +262,7 @@ def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDAr
     Central differences of the exact (complex-step) :func:`dV_dz` with one
     Richardson step (relative error ~1e-9 away from the poles).
     """
-    z = _check_z(z)
+    z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("d2V_dz2 is defined for |z| < 1 only")
     h = 1e-3 * (1.0 - np.abs(z))

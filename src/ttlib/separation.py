@@ -18,9 +18,10 @@ from scipy.integrate import quad
 from scipy.optimize import elementwise
 
 from .integrals import routh_d
+from .validation import check_finite, check_sign
 from .potential import (  # noqa: F401 - moved to ttlib.potential, importable from here
-    RATIO_TOL, THETA_GRID, V, V_coefficients, V_theta, V_theta_complex, _check_z, _coefficients,
-    _EPS, _finite, _grid_coefficients, _n_form, _V_core, _V_on_grid, dV_dtheta, g_coeff,
+    RATIO_TOL, THETA_GRID, V, V_coefficients, V_theta, V_theta_complex, _coefficients,
+    _EPS, _grid_coefficients, _n_form, _V_core, _V_on_grid, dV_dtheta, g_coeff,
     vertical_ratio,
 )
 
@@ -56,8 +57,8 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
     theta_min : ndarray
         [rad]
     """
-    D = _finite("D", D)
-    lam = _finite("lam", lam)
+    D = check_finite("D", D)
+    lam = check_finite("lam", lam)
     D, lam = np.broadcast_arrays(D, lam)
     shape = D.shape
     Df, lf = D.ravel(), lam.ravel()
@@ -97,7 +98,7 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
 def _check_energy(top, D, lam, E, theta0):
     """theta0 (default: where V is smallest), after checking that E is attainable there."""
     if theta0 is not None:
-        theta0 = _finite("theta0", theta0)
+        theta0 = check_finite("theta0", theta0)
         V0 = V_theta(top, theta0, D, lam)
         if np.all(V0 <= E + 1e-13 * np.maximum(np.abs(E), top.mgR)):
             return theta0              # an allowed point: E is above the minimum of V
@@ -155,7 +156,7 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
         If E is below the minimum of V (no motion has these integrals); the
         message gives the minimum.
     """
-    D, lam, E = np.broadcast_arrays(_finite("D", D), _finite("lam", lam), _finite("E", E))
+    D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     theta0 = np.broadcast_to(_check_energy(top, D, lam, E, theta0), D.shape)
     shape = D.shape
     Df, lf, Ef = D.ravel(), lam.ravel(), E.ravel()
@@ -403,8 +404,7 @@ def state_from_integrals(top: "TippeTop", D: float, lam: float, E: float, theta:
         allowed region (V > E at θ).
     """
     D, lam, E = _scalar_triple(D, lam, E)
-    if sign not in (1, -1):
-        raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    sign = check_sign(sign)
     theta = float(theta)
     if not 0.0 < theta < np.pi:
         raise ValueError("theta must lie strictly between 0 and pi (the Euler angles are singular at the poles)")
@@ -496,7 +496,7 @@ def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: Ar
         Initial azimuth and spin angle [rad].
     """
     D, lam, E = _scalar_triple(D, lam, E)
-    t = _finite("t", t)
+    t = check_finite("t", t)
     th1, th2 = turning_points(top, D, lam, E, theta0)
     if th1 == 0.0 or th2 == np.pi:
         raise ValueError("the motion passes through a pole; reconstruct it with simulate() instead")

@@ -27,7 +27,6 @@ and :math:`\dot E = F\cdot v_A = -\mu g_n|v_A|^2 \le 0` while :math:`g_n \ge 0`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from numbers import Real
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -36,6 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 from .integrals import vector_integrals
 from .kinematics import as_initial_state, euler_to_vector, orientation_state
 from .simulation import ATOL, RTOL, Trajectory, check_times, sample_path, solve
+from .validation import check_mu
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -159,9 +159,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         For a bad ``mu`` or ``v0``, or an initial state whose normal force is
         not positive.
     """
-    if isinstance(mu, bool) or not isinstance(mu, Real) or not np.isfinite(mu) or mu < 0:
-        raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
-    mu = float(mu)
+    mu = check_mu(mu)
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
     vec0 = euler_to_vector(y0)

@@ -17,19 +17,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .separation import vertical_ratio
+from .validation import check_angle, check_pole
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
 __all__ = ["vertical_rotation", "precession_omega3", "precession_phi_dot", "precession_state",
            "spherical_pendulum_state", "lambda_zero_state", "planar_pendulum_state", "vertical_ratio"]
-
-
-def _angle(name: str, theta: float, open_interval: bool = True) -> float:
-    theta = float(theta)
-    if not np.isfinite(theta) or not (0.0 < theta < np.pi if open_interval else 0.0 <= theta <= np.pi):
-        raise ValueError(f"{name} must lie strictly between 0 and pi, got {theta!r}")
-    return theta
 
 
 def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
@@ -39,8 +33,7 @@ def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
     :math:`E = \tfrac12 I_3\omega_3^2 + mgR(1\mp\alpha)`, so that
     :math:`D/\lambda` is :func:`ttlib.separation.vertical_ratio`.
     """
-    if pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    pole = check_pole(pole)
     omega3 = float(omega3)
     if not np.isfinite(omega3):
         raise ValueError("omega3 must be finite")
@@ -65,7 +58,7 @@ def precession_omega3(top: "TippeTop", theta0: float, phi_dot: float) -> float:
     :math:`Q = I_3 + mR^2(1-\alpha\cos\theta_0)`, so
     :math:`\omega_3 = (P\dot\varphi^2 - mgR\alpha)/(Q\dot\varphi)`.
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     phi_dot = float(phi_dot)
     if not np.isfinite(phi_dot) or phi_dot == 0.0:
         raise ValueError("phi_dot must be finite and nonzero (with phi_dot = 0 gravity cannot be balanced)")
@@ -85,7 +78,7 @@ def precession_phi_dot(top: "TippeTop", theta0: float, omega3: float) -> tuple[f
         If the discriminant :math:`Q^2\omega_3^2 + 4PmgR\alpha` is negative: no
         precession at θ0 with this spin (the spin is too slow).
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     omega3 = float(omega3)
     if not np.isfinite(omega3):
         raise ValueError("omega3 must be finite")
@@ -107,19 +100,19 @@ def precession_state(top: "TippeTop", theta0: float, phi_dot: float) -> NDArray:
 
 def spherical_pendulum_state(top: "TippeTop", theta0: float, theta_dot: float, phi_dot: float) -> NDArray:
     r"""A state with D = 0: no spin, ω3 = 0, hence ω3 ≡ 0 (Routh) and :math:`\dot\varphi = \lambda/(I_1\sin^2\theta)`."""
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), float(phi_dot), 0.0])
 
 
 def lambda_zero_state(top: "TippeTop", theta0: float, theta_dot: float, omega3: float) -> NDArray:
     r"""A state with λ = 0: :math:`\dot\varphi = (\alpha - \cos\theta_0)I_3\omega_3/(I_1\sin^2\theta_0)`."""
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     phid = (top.alpha - np.cos(theta0)) * top.I3 * float(omega3) / (top.I1 * np.sin(theta0) ** 2)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), phid, float(omega3)])
 
 
 def planar_pendulum_state(top: "TippeTop", theta0: float, theta_dot: float) -> NDArray:
     """A state with D = λ = 0: ω3 = φ̇ = 0; the axis swings in a fixed vertical plane."""
-    theta0 = _angle("theta0", theta0, open_interval=False)
+    theta0 = check_angle("theta0", theta0, open_interval=False)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), 0.0, 0.0])
 

@@ -49,6 +49,7 @@ from numpy.typing import NDArray
 
 from . import symbolic as Sy
 from .equations import euler_rhs, vector_rhs
+from .validation import check_pole, check_sign
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -57,12 +58,6 @@ __all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "
            "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
            "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_phi_dot", "tumbling_state",
            "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin", "tumbling_integrals"]
-
-
-def _pole(pole: int) -> int:
-    if pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
-    return int(pole)
 
 
 # ----------------------------------------------------------------------------- symbolic
@@ -95,7 +90,7 @@ def vertical_spin_characteristic(pole: int) -> dict:
         ``charpoly`` (in ``s``), ``p``, ``q`` (:math:`s^4 + ps^2 + q`),
         ``symbols`` ``(s, omega_3)``.
     """
-    sg = _pole(pole)
+    sg = check_pole(pole)
     m, R, al, I1, I3, g = Sy.m, Sy.R, Sy.alpha, Sy.I1, Sy.I3, Sy.g
     w = sp.Symbol("omega_3", real=True)
     s = sp.Symbol("s")
@@ -160,7 +155,7 @@ def vertical_spin_energy_criterion(pole: int = -1) -> dict:
         ``d2V`` (in ``omega_3`` and the parameters), ``threshold`` (the ω3² where it vanishes, or 0
         if it is positive for every spin), ``symbols`` ``(omega_3,)``.
     """
-    sg = _pole(pole)
+    sg = check_pole(pole)
     sep = Sy.separation()
     z, D, lam, _ = sep["symbols"]
     V, d = sep["V"], sep["d"]
@@ -199,7 +194,7 @@ def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int = -1):
 
     Vectorised over ``omega3`` [rad/s].
     """
-    pole = _pole(pole)
+    pole = check_pole(pole)
     K, J = _KJ(top, pole)
     G = top.mgR * top.alpha
     return (J**2 * omega3**2 + 2 * pole * G * K) / K**2, (G / K) ** 2
@@ -211,7 +206,7 @@ def vertical_spin_threshold(top: "TippeTop", pole: int = -1) -> float:
     :math:`\omega_c = 2\sqrt{mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}/(I_3 + mR^2(1+\alpha))` at θ = π
     (``pole=-1``); 0 at θ = 0 (``pole=+1``), stable for every spin.
     """
-    pole = _pole(pole)
+    pole = check_pole(pole)
     if pole == 1:
         return 0.0
     K, J = _KJ(top, pole)
@@ -226,7 +221,7 @@ def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int = -1, h: fl
     natural scales :math:`\sqrt{g/R} + |\omega_3|` and 1.  Independent of the sympy
     derivation (which the tests compare it with).
     """
-    pole = _pole(pole)
+    pole = check_pole(pole)
     omega3 = float(omega3)
     if not np.isfinite(omega3):
         raise ValueError("omega3 must be finite")
@@ -269,7 +264,7 @@ def _discriminant(top: "TippeTop", omega3, pole: int):
 
 def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int = -1) -> bool:
     r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`."""
-    pole = _pole(pole)
+    pole = check_pole(pole)
     p, _ = vertical_spin_coefficients(top, float(omega3), pole)
     return bool(p > 0 and _discriminant(top, float(omega3), pole) >= 0)
 
@@ -362,7 +357,7 @@ def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int = 
     ttlib.simulation.Trajectory
     """
     from .simulation import simulate
-    pole = _pole(pole)
+    pole = check_pole(pole)
     tilt = float(tilt)
     if not (np.isfinite(tilt) and 0.0 < tilt < np.pi / 2):
         raise ValueError(f"tilt must lie in (0, pi/2), got {tilt!r}")
@@ -384,8 +379,7 @@ def tumbling_integrals(top: "TippeTop", theta0, sign: int = 1):
         [J]
     """
     from .integrals import integrals
-    if sign not in (1, -1):
-        raise ValueError(f"sign must be +1 or -1, got {sign!r}")
+    sign = check_sign(sign)
     th = np.asarray(theta0, dtype=float)
     if np.any(~np.isfinite(th) | (th <= 0) | (th >= np.pi)):
         raise ValueError("theta0 must lie strictly between 0 and pi")
