@@ -32,9 +32,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import potential as P
 from . import separation as S
+from .integrals import routh_d
+from .potential import (  # noqa: F401 - part of the atlas's API
+    ATLAS_GRID, V_theta_complex, d2V_dz2, dV_dtheta, dV_dz, h_ratio,
+)
 from .validation import check_finite
-from .potential import V_theta_complex, d2V_dz2, dV_dtheta, dV_dz, h_ratio  # noqa: F401 - part of the atlas's API
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -46,52 +50,37 @@ __all__ = ["ATLAS_GRID", "V_theta_complex", "dV_dtheta", "minimal_surface", "loc
            "PRECESSION_NODES", "net_precession", "dV_dz", "d2V_dz2"]
 
 
-def _atlas_grid() -> NDArray:
-    near = np.geomspace(1e-6, 0.05, 24)
-    mid = np.linspace(0.05, np.pi - 0.05, 73)
-    return np.unique(np.concatenate([near, mid, np.pi - near]))
-
-
-#: θ grid (rad) on which the minima of V are bracketed before polishing.
-ATLAS_GRID: NDArray = _atlas_grid()
-
 #: rows of (D, λ) evaluated together by :func:`minimal_surface`
 CHUNK = 1024
 
 
 #: the grid columns evaluated in the expanded quadratic form (a fast matrix product) form
 #: one contiguous block; the others, within 0.05 rad of a pole, are evaluated in the
-#: N form of :func:`ttlib.separation._n_form` (accurate there)
+#: N form of :func:`ttlib.potential.n_form` (accurate there)
 _MID_COLUMNS = np.flatnonzero((ATLAS_GRID >= 0.05) & (ATLAS_GRID <= np.pi - 0.05))
 _MID = slice(int(_MID_COLUMNS[0]), int(_MID_COLUMNS[-1]) + 1)
 _NEAR = np.r_[0:_MID.start, _MID.stop:ATLAS_GRID.size]
 
 
 @lru_cache(maxsize=32)
-def _grid_coefficients(top: "TippeTop"):
-    mid = S._coefficients(top, np.cos(ATLAS_GRID[_MID]), np.sin(ATLAS_GRID[_MID]) ** 2)
-    near = S._n_form(top, np.cos(ATLAS_GRID[_NEAR]), np.sin(ATLAS_GRID[_NEAR]) ** 2)
-    return np.stack(mid[1:]), mid[0], near
+def _split_coefficients(top: "TippeTop"):
+    """:func:`ttlib.potential.grid_coefficients` on the atlas grid, split into the columns
+    evaluated as a quadratic form (``[a; b; c]`` and U) and the N-form columns near the poles."""
+    coefficients = P.grid_coefficients(top, "atlas")
+    U, a, b, c = (x[_MID] for x in P.quadratic_coefficients(coefficients))
+    return np.stack([a, b, c]), U, tuple(x[_NEAR] for x in coefficients)
 
 
 def _V_grid(top: "TippeTop", D: NDArray, lam: NDArray) -> NDArray:
     """V on :data:`ATLAS_GRID` for each (D, λ): shape (n, grid size)."""
-    abc, U, (Un, k1, k2, k3, q) = _grid_coefficients(top)
+    abc, U, near = _split_coefficients(top)
     out = np.empty((D.size, ATLAS_GRID.size))
     # V = [lam^2, lam D, D^2] @ [a; b; c] + U away from the poles: one matrix product
     mid = np.stack([lam * lam, lam * D, D * D], axis=1) @ abc
     mid += U
     out[:, _MID] = mid
-    # near the poles V = U + (k1 N^2 + k2 D N + k3 D^2)/2 with N = lam + q D, in place
-    N = np.multiply.outer(D, q)
-    N += lam[:, None]
-    t = N * k1
-    t += np.multiply.outer(D, k2)
-    t *= N
-    t += np.multiply.outer(D * D, k3)
-    t *= 0.5
-    t += Un
-    out[:, _NEAR] = t
+    # near the poles the N form
+    out[:, _NEAR] = P.V_from_n_form(near, D[:, None], lam[:, None])
     return out
 
 
@@ -180,12 +169,12 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
             lo = np.where(k > 0, g[np.maximum(k - 1, 0)], 0.5 * g[0])
             hi = np.where(k < g.size - 1, g[np.minimum(k + 1, g.size - 1)], np.pi - 0.5 * g[0])
             th = _polish(top, g[k], lo, hi, Dl[rows], ll[rows])
-            Ev = S.V_theta(top, th, Dl[rows], ll[rows])
+            Ev = P.V_theta(top, th, Dl[rows], ll[rows])
             take = Ev < best_E[rows]
             best_E[rows] = np.where(take, Ev, best_E[rows])
             best_th[rows] = np.where(take, th, best_th[rows])
         for pole_theta in (0.0, np.pi):
-            Vp = S.V_theta(top, np.full(Dl.size, pole_theta), Dl, ll)
+            Vp = P.V_theta(top, np.full(Dl.size, pole_theta), Dl, ll)
             take = Vp <= best_E          # a tie (a well flat to rounding at the pole) goes to the pole
             best_E = np.where(take, Vp, best_E)
             best_th = np.where(take, pole_theta, best_th)
@@ -214,7 +203,7 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
             # V falls towards the pole: on the pole's vertical-rotation line the pole itself
             # (finite V, dV/dθ = 0 by symmetry) is the minimum; off it V → ∞ and the well is interior
             pole = 0.0 if k == 0 else np.pi
-            Vp = float(S.V_theta(top, pole, D, lam))
+            Vp = float(P.V_theta(top, pole, D, lam))
             if Vp <= v:
                 out.append((Vp, pole))
                 continue
@@ -222,7 +211,7 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
         hi = g[k + 1] if k < g.size - 1 else np.pi - 0.5 * g[0]
         th = float(_polish(top, np.array([g[k]]), np.array([lo]), np.array([hi]),
                            np.array([D]), np.array([lam]))[0])
-        out.append((float(S.V_theta(top, th, D, lam)), th))
+        out.append((float(P.V_theta(top, th, D, lam)), th))
     # merge duplicates: neighbouring grid minima of one flat well polish to the same point, or
     # (where V is flat to rounding, as at the threshold of the inverted spin) to equal energies
     out.sort(key=lambda p: p[1])
@@ -251,8 +240,8 @@ def _net_precession(top, D, lam, E, th1, th2):
     c, h = 0.5 * (th1 + th2), 0.5 * (th2 - th1)
     th = c + h * np.sin(u)
     z, s2 = np.cos(th), np.sin(th) ** 2
-    gap = E - S._V_core(top, z, s2, D, lam)
-    g = np.asarray(S.g_coeff(top, np.asarray(z, dtype=float)), dtype=np.longdouble)
+    gap = E - P.V_core(top, z, s2, D, lam)
+    g = np.asarray(P.g_coeff(top, np.asarray(z, dtype=float)), dtype=np.longdouble)
     phid = _phi_dot_numerator(top, th, D, lam) / (top.I1 * s2)
     f = phid * np.sqrt(g / np.maximum(gap, np.finfo(float).tiny)) * h * np.cos(u)
     return np.asarray(np.pi * (f * w).sum(axis=-1), dtype=float)
@@ -433,7 +422,7 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
         Jellett's λ [kg m²/s].
     """
     lam = check_finite("lam", lam)
-    r = S.vertical_ratio(top, pole)
+    r = P.vertical_ratio(top, pole)
     if not np.isfinite(r):
         raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
     return pole * top.alpha * top.mgR + lam**2 * _pole_K(top, pole)
@@ -441,7 +430,7 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
 
 @lru_cache(maxsize=64)
 def _pole_K(top: "TippeTop", pole: int) -> float:
-    r = S.vertical_ratio(top, pole)
+    r = P.vertical_ratio(top, pole)
     th0 = 0.0 if pole == 1 else np.pi
 
     def slope(h):
@@ -502,12 +491,12 @@ class VerticalRotations:
 def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRotations:
     r"""The vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``) with Jellett's λ = ``lam``."""
     lam = np.asarray(check_finite("lam", lam), dtype=float)
-    r = S.vertical_ratio(top, pole)
+    r = P.vertical_ratio(top, pole)
     if not np.isfinite(r):
         raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
     D = r * lam
-    E = S.V_theta(top, np.full(lam.shape, 0.0 if pole == 1 else np.pi), D, lam)
-    w3 = D / (top.I3 * np.sqrt(S.routh_d(top, float(pole))))
+    E = P.V_theta(top, np.full(lam.shape, 0.0 if pole == 1 else np.pi), D, lam)
+    w3 = D / (top.I3 * np.sqrt(routh_d(top, float(pole))))
     return VerticalRotations(pole=pole, D=D, lam=lam, omega3=w3, E=np.asarray(E),
                              on_surface=np.abs(lam) >= pole_threshold(top, pole))
 
@@ -561,13 +550,13 @@ def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
     at = np.full(D.shape, "", dtype=object)
     if np.any(exists):
         tg = target[exists]
-        res = elementwise.find_root(lambda z, t: (top.alpha - z) / np.sqrt(S.routh_d(top, z)) - t,
+        res = elementwise.find_root(lambda z, t: h_ratio(top, z) - t,
                                     (np.full(tg.shape, -1.0), np.full(tg.shape, 1.0)), args=(tg,),
                                     tolerances=dict(xatol=4 * np.finfo(float).eps, xrtol=0.0))
         zc = np.clip(res.x, -1.0, 1.0)
         thc = np.arccos(zc)
         theta[exists] = thc
-        E[exists] = S.V_theta(top, thc, D[exists], lam[exists])
+        E[exists] = P.V_theta(top, thc, D[exists], lam[exists])
         _, th_min = minimal_surface(top, D[exists], lam[exists])
         at[exists] = np.where(thc < th_min, "theta1", "theta2")
     return CuspSurface(exists=exists[()], theta=theta[()], E=E[()], at=at[()] if at.ndim else at)
@@ -615,7 +604,7 @@ def special_curves(top: "TippeTop", D_max: float, lam_max: float, n: int = 201) 
         raise ValueError(f"n must be at least 3, got {n!r}")
     out: dict[str, Curve] = {}
     for pole, name in ((1, "theta = 0"), (-1, "theta = pi")):
-        r = S.vertical_ratio(top, pole)
+        r = P.vertical_ratio(top, pole)
         lim = min(lam_max, D_max / abs(r)) if np.isfinite(r) else 0.0
         vr = vertical_rotations(top, pole, lim * (np.arange(int(n)) - (int(n) - 1) / 2) / ((int(n) - 1) / 2))
         th = np.full(vr.lam.shape, 0.0 if pole == 1 else np.pi)

@@ -43,26 +43,68 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = [
     "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "THETA_GRID", "RATIO_TOL",
-    "V_theta_complex", "dV_dtheta", "h_ratio", "dV_dz", "d2V_dz2",
+    "V_theta_complex", "dV_dtheta", "h_ratio", "dV_dz", "d2V_dz2", "ATLAS_GRID", "GRIDS", "theta_grid",
+    "g_core", "V_core", "n_form", "V_from_n_form", "quadratic_coefficients", "grid_coefficients",
+    "V_on_grid",
 ]
-
-
-_EPS = np.finfo(float).eps
 
 
 #: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
 RATIO_TOL = 1e-12
 
 
-def _grid() -> NDArray:
-    """θ grid for bracketing: uniform in the interior, geometric towards both poles."""
-    near = np.geomspace(1e-9, 0.02, 40)
-    mid = np.linspace(0.02, np.pi - 0.02, 241)
+def theta_grid(near_start: float, near_stop: float, n_near: int, n_mid: int) -> NDArray:
+    r"""A θ grid [rad] for bracketing: uniform in the interior, geometric towards both poles.
+
+    ``n_near`` geometric points on :math:`[\theta_a, \theta_b]` =
+    [``near_start``, ``near_stop``] and their mirror images :math:`\pi - \theta`, and
+    ``n_mid`` uniform points on :math:`[\theta_b, \pi - \theta_b]`; sorted, without
+    duplicates and without the poles themselves.
+
+    Parameters
+    ----------
+    near_start, near_stop : float
+        [rad], :math:`0 < \theta_a < \theta_b < \pi/2`.
+    n_near, n_mid : int
+        Numbers of points.
+
+    Returns
+    -------
+    ndarray, shape (2 n_near + n_mid - 2,)
+        Increasing, in (0, π).
+
+    Raises
+    ------
+    ValueError
+        If the bounds are not ordered as above.
+
+    Examples
+    --------
+    >>> g = theta_grid(1e-6, 0.05, 24, 73)
+    >>> g.size, bool(g[0] == 1e-6), bool(np.all(np.diff(g) > 0))
+    (119, True, True)
+    """
+    if not 0.0 < near_start < near_stop < np.pi / 2:
+        raise ValueError("theta_grid needs 0 < near_start < near_stop < pi/2")
+    near = np.geomspace(near_start, near_stop, n_near)
+    mid = np.linspace(near_stop, np.pi - near_stop, n_mid)
     return np.unique(np.concatenate([near, mid, np.pi - near]))
 
 
-#: The θ grid used to bracket minima and turning points (rad).
-THETA_GRID: NDArray = _grid()
+#: The θ grid used to bracket minima and turning points (rad), :mod:`ttlib.separation`.
+THETA_GRID: NDArray = theta_grid(1e-9, 0.02, 40, 241)
+
+#: The coarser θ grid (rad) on which :mod:`ttlib.atlas` brackets the minima of V before polishing.
+ATLAS_GRID: NDArray = theta_grid(1e-6, 0.05, 24, 73)
+
+#: the grids of :func:`grid_coefficients`, by name
+GRIDS: dict[str, NDArray] = {"separation": THETA_GRID, "atlas": ATLAS_GRID}
+
+
+def g_core(top: "TippeTop", z):
+    r""":math:`g(z)` of :func:`g_coeff` without validation, in the floating type of ``z`` (also ``numpy.longdouble``)."""
+    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
+
 
 def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
     r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
@@ -71,7 +113,7 @@ def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
     (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
     """
     z = check_z(z)
-    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
+    return g_core(top, z)
 
 def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
@@ -94,11 +136,11 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     D = check_finite("D", D)
     lam = check_finite("lam", lam)
     z, D, lam = np.broadcast_arrays(z, D, lam)
-    out = _V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
+    out = V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
     return out[()] if out.ndim == 0 else out
 
 
-def _V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
+def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
     """V without validation, from z and s2 = 1 - z² (given separately: near the poles
     sin²θ is accurate where 1 - cos²θ is not), in the floating type of ``z``
     (also ``numpy.longdouble``)."""
@@ -127,7 +169,7 @@ def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> 
     theta, D, lam = np.broadcast_arrays(theta, check_finite("D", D), check_finite("lam", lam))
     z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
     s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
-    out = _V_core(top, z, s2, D, lam)
+    out = V_core(top, z, s2, D, lam)
     return out[()] if out.ndim == 0 else out
 
 
@@ -161,30 +203,51 @@ def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDA
     z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
-    return _coefficients(top, z, (1.0 - z) * (1.0 + z))
+    return quadratic_coefficients(n_form(top, z, (1.0 - z) * (1.0 + z)))
 
 
-def _coefficients(top, z, s2):
-    d = top.gamma + top.beta * (top.alpha - z) ** 2 + top.beta * top.gamma * s2
-    A = top.alpha - z
-    mR2 = top.m * top.R**2
-    p = 1.0 / (top.I3 * np.sqrt(d))
-    q = A / np.sqrt(d)
-    k1 = (mR2 * A**2 + top.I1) / (top.I1**2 * s2)
-    k2 = 2.0 * mR2 * A * p / top.I1
-    k3 = (mR2 * s2 + top.I3) * p**2
-    return top.mgR * (1.0 - top.alpha * z), 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
+def quadratic_coefficients(coefficients: tuple) -> tuple:
+    r"""The coefficients (U, a, b, c) of V as a quadratic form in (λ, D), from those of its N form.
+
+    :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`, :math:`c = (k_1q^2 + k_2q + k_3)/2`
+    (:func:`V_coefficients`).
+
+    Parameters
+    ----------
+    coefficients : tuple of ndarray
+        ``(U, k1, k2, k3, q)`` of :func:`n_form`, of one shape.
+
+    Returns
+    -------
+    U, a, b, c : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)], same shape.
+    """
+    U, k1, k2, k3, q = coefficients
+    return U, 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
 
 
-def _n_form(top: "TippeTop", z, s2):
+def n_form(top: "TippeTop", z, s2):
     r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
 
     :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
-    :math:`k_i, q` of :func:`ttlib.separation.V_coefficients`.  Only :math:`k_1` is
+    :math:`k_i, q` of :func:`V_coefficients` (evaluate it with :func:`V_from_n_form`).  Only :math:`k_1` is
     singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
     vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
     to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
     Works for complex z, s2 (complex-step derivatives).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z, s2 : array_like (real or complex)
+        :math:`\cos\theta` and :math:`\sin^2\theta` (given separately: near the
+        poles :math:`\sin^2\theta` is accurate where :math:`1 - \cos^2\theta` is
+        not), broadcast together; not validated.
+
+    Returns
+    -------
+    U, k1, k2, k3, q : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²), 1], the broadcast shape.
     """
     A = top.alpha - z
     d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
@@ -194,33 +257,81 @@ def _n_form(top: "TippeTop", z, s2):
             2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
 
 
+def V_from_n_form(coefficients: tuple, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""V from the coefficients of its N form: :math:`V = U + \tfrac12(k_1N^2 + k_2DN + k_3D^2)`, :math:`N = \lambda + qD`.
+
+    Parameters
+    ----------
+    coefficients : tuple of ndarray
+        ``(U, k1, k2, k3, q)`` of :func:`n_form` (real or complex).
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast with the coefficients;
+        not validated.
+
+    Returns
+    -------
+    ndarray
+        V [J], the broadcast shape.
+    """
+    U, k1, k2, k3, q = coefficients
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
 @lru_cache(maxsize=32)
-def _grid_coefficients(top: "TippeTop") -> tuple[NDArray, ...]:
-    return _n_form(top, np.cos(THETA_GRID), np.sin(THETA_GRID) ** 2)
+def grid_coefficients(top: "TippeTop", grid: str = "separation") -> tuple[NDArray, ...]:
+    r"""The N-form coefficients (:func:`n_form`) of V on one of the θ grids :data:`GRIDS`, cached.
+
+    Parameters
+    ----------
+    top : TippeTop
+    grid : {"separation", "atlas"}
+        :data:`THETA_GRID` or :data:`ATLAS_GRID`.
+
+    Returns
+    -------
+    U, k1, k2, k3, q : ndarray, shape (grid size,)
+
+    Raises
+    ------
+    ValueError
+        For another grid name.
+    """
+    if grid not in GRIDS:
+        raise ValueError(f"grid must be one of {sorted(GRIDS)}, got {grid!r}")
+    theta = GRIDS[grid]
+    return n_form(top, np.cos(theta), np.sin(theta) ** 2)
 
 
-def _V_on_grid(top, D, lam, grid):
-    """V on ``[0] + THETA_GRID + [pi]`` for each (D, λ): shape (..., grid.size).
+def V_on_grid(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""V on the θ grid ``[0] + THETA_GRID + [pi]`` for each (D, λ).
 
-    In the N form (:func:`_n_form`), accurate to rounding next to the poles also on
+    In the N form (:func:`V_from_n_form`), accurate to rounding next to the poles also on
     the vertical-rotation lines (the expanded quadratic form is not).
+
+    Parameters
+    ----------
+    top : TippeTop
+    D, lam : array_like, shape (...)
+        Routh's and Jellett's integrals [kg m²/s], finite, of one shape.
+
+    Returns
+    -------
+    ndarray, shape (..., THETA_GRID.size + 2)
+        V [J].
     """
     D = np.asarray(D, float)[..., None]
     lam = np.asarray(lam, float)[..., None]
-    U, k1, k2, k3, q = _grid_coefficients(top)
-    N = lam + q * D
-    inner = U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+    inner = V_from_n_form(grid_coefficients(top, "separation"), D, lam)
     north = V(top, 1.0, D, lam)
     south = V(top, -1.0, D, lam)
     return np.concatenate([north, inner, south], axis=-1)
 
 
 def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    """V(cos θ, D, λ) for complex θ (the N form of :func:`_n_form`, analytically continued), for complex-step derivatives."""
+    """V(cos θ, D, λ) for complex θ (the N form of :func:`n_form`, analytically continued), for complex-step derivatives."""
     theta = np.asarray(theta, dtype=complex)
-    U, k1, k2, k3, q = _n_form(top, np.cos(theta), np.sin(theta) ** 2)
-    N = lam + q * D
-    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+    return V_from_n_form(n_form(top, np.cos(theta), np.sin(theta) ** 2), D, lam)
 
 
 def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
@@ -241,19 +352,14 @@ def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
     return (top.alpha - z) / np.sqrt(routh_d(top, z))
 
 
-def _V_z_complex(top, z, D, lam):
-    U, k1, k2, k3, q = _n_form(top, z, (1.0 - z) * (1.0 + z))
-    N = lam + q * D
-    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
-
-
 def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
     z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("dV_dz is defined for |z| < 1 only")
     h = 1e-30
-    return np.imag(_V_z_complex(top, z + 1j * h, D, lam)) / h
+    zc = z + 1j * h
+    return np.imag(V_from_n_form(n_form(top, zc, (1.0 - zc) * (1.0 + zc)), D, lam)) / h
 
 
 def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:

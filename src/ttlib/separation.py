@@ -8,7 +8,6 @@ per period, and the whole motion from the integrals, by quadrature.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -19,10 +18,9 @@ from scipy.optimize import elementwise
 
 from .integrals import routh_d
 from .validation import check_finite, check_sign
-from .potential import (  # noqa: F401 - moved to ttlib.potential, importable from here
-    RATIO_TOL, THETA_GRID, V, V_coefficients, V_theta, V_theta_complex, _coefficients,
-    _EPS, _grid_coefficients, _n_form, _V_core, _V_on_grid, dV_dtheta, g_coeff,
-    vertical_ratio,
+from .potential import (  # noqa: F401 - the potential is ttlib.potential's; importable from here
+    RATIO_TOL, THETA_GRID, V, V_coefficients, V_core, V_on_grid, V_theta, V_theta_complex, dV_dtheta, g_coeff,
+    g_core, vertical_ratio,
 )
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -34,6 +32,7 @@ __all__ = [
     "Motion", "THETA_GRID", "rates", "V_theta_complex", "dV_dtheta",
 ]
 
+_EPS = np.finfo(float).eps
 #: turning points closer than this to a pole [rad] are reported as the pole
 POLE_SNAP = 1e-9
 
@@ -67,7 +66,7 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
     grid = np.concatenate([[0.0], THETA_GRID, [np.pi]])
     for start in range(0, Df.size, 4096):
         sl = slice(start, start + 4096)
-        Vg = _V_on_grid(top, Df[sl], lf[sl], grid)
+        Vg = V_on_grid(top, Df[sl], lf[sl])
         k = np.argmin(Vg, axis=-1)
         interior = (k > 0) & (k < grid.size - 1)
         kk = np.clip(k, 1, grid.size - 2)
@@ -167,7 +166,7 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
     for start in range(0, Df.size, 4096):
         sl = slice(start, start + 4096)
         Dl, ll, El, tl = Df[sl], lf[sl], Ef[sl], t0f[sl]
-        f = El[:, None] - _V_on_grid(top, Dl, ll, grid)          # >= 0 where allowed
+        f = El[:, None] - V_on_grid(top, Dl, ll)          # >= 0 where allowed
         left = (f < 0) & (grid[None, :] < tl[:, None])
         right = (f < 0) & (grid[None, :] > tl[:, None])
         n = grid.size
@@ -246,7 +245,7 @@ def _half_period_integrand(top, D, lam, E, th1, th2):
 
     def gap_ld(th):
         z = np.cos(th)
-        return El - _V_core(top, z, np.sin(th) ** 2, Dl * np.ones_like(z), ll * np.ones_like(z))
+        return El - V_core(top, z, np.sin(th) ** 2, Dl * np.ones_like(z), ll * np.ones_like(z))
 
     def refine(th):
         # Newton steps in extended precision on E - V = 0 (the double root is off by ~1e-17 rad,
@@ -272,8 +271,7 @@ def _half_period_integrand(top, D, lam, E, th1, th2):
         th = np.clip(c + h * np.sin(u), ld(0), ld(np.pi))
         z = np.cos(th)
         gap = np.abs(gap_ld(th))
-        gz = 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1 - z**2) + top.gamma)
-        return np.asarray(np.sqrt(gz) * h * np.cos(u) / np.sqrt(gap), dtype=float)
+        return np.asarray(np.sqrt(g_core(top, z)) * h * np.cos(u) / np.sqrt(gap), dtype=float)
     return dt_du, float(c), float(h)
 
 
