@@ -12,7 +12,7 @@ import pytest
 import sympy as sp
 
 from ttlib import errata as E
-from ttlib import errata_checks as X
+from ttlib.errata import evaluation as X
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 REQUIRED = ("id", "section", "label", "locator", "description", "printed", "verdict", "method")

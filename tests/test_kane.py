@@ -9,7 +9,7 @@ from ttlib import TippeTop
 from ttlib import kane as K
 from ttlib import symbolic as S
 from ttlib.equations import euler_rhs
-from ttlib.errata_checks import _params, _rational  # the same random exact tops as the errata checks
+from ttlib.errata.evaluation import _params, _rational  # the same random exact tops as the errata checks
 from ttlib.integrals import integrals
 
 NAMES = ("theta_ddot", "phi_ddot", "omega3_dot")

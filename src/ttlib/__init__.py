@@ -25,7 +25,7 @@ inversion   the inverting top, its instantaneous integrals and the nutation comp
 symbolic    sympy derivations used by the book and the tests
 kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
-errata      every formula of the paper with its computed verdict (errata_checks, errata_evidence)
+errata      every formula of the paper with its computed verdict (a package: records, exact checks, numeric claims)
 drawing     figures of the top itself
 """
 from .kinematics import euler_to_vector, vector_to_euler

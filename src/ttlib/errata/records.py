@@ -1,21 +1,13 @@
-r"""Every displayed formula of the paper, checked: the errata list as data.
+r"""The records of :mod:`ttlib.errata`: one :class:`Erratum` per displayed formula or claim of the paper.
 
-One :class:`Erratum` record per displayed formula (or computable claim) of
-Glad, Petersson and Rauch-Wojciechowski, *Phase space of rolling solutions of
-the tippe top*, SIGMA 3 (2007) 041.  Each record carries the formula as
-printed, the corrected formula where it is wrong, the verdict, how it was
-checked, and a ``check`` function that recomputes the evidence
-(:class:`ttlib.errata_checks.Evidence`); the check functions are in
-:mod:`ttlib.errata_evidence`, the evaluation machinery in :mod:`ttlib.errata_checks`.
-
-The reference for the checks is the independent Kane derivation
-(:mod:`ttlib.kane`, via :mod:`ttlib.errata_checks`) evaluated at exact
-rational states; polynomial claims are checked with exact polynomial
-arithmetic (sympy), the Lagrange top with its Lagrangian.  The tests
-(``tests/test_errata.py``) and the appendix of the book read this list.
-
-Verdicts: ``"correct"``, ``"wrong"`` (a corrected form is given and agrees),
-``"claim holds"``, ``"claim fails"`` (a corrected claim is given and holds).
+Each record's ``check`` is a function of :mod:`ttlib.errata.motion_checks`,
+:mod:`ttlib.errata.separation_checks` or :mod:`ttlib.errata.numeric_claims`,
+which returns an :class:`ttlib.errata.evaluation.Evidence`.  The reference for
+the exact checks is the independent Kane derivation (:mod:`ttlib.kane`, via
+:mod:`ttlib.errata.evaluation`) evaluated at exact rational states; polynomial
+claims are checked with exact polynomial arithmetic (sympy), the Lagrange top
+with its Lagrangian.  The tests (``tests/test_errata.py``) and the appendix of
+the book read this list.
 """
 from __future__ import annotations
 
@@ -25,20 +17,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from .errata_checks import Evidence
-from .errata_evidence import (  # noqa: F401 - the checks of the records
-    _chk_atlas_above,
-    _chk_atlas_f_g,
-    _chk_atlas_lines_e_h,
-    _chk_atlas_surface_precessions,
-    _chk_final_stationary,
-    _chk_list_f_iii_loops,
-    _chk_V_lines,
+from .evaluation import Evidence
+from .motion_checks import (  # noqa: F401 - the checks of the records
     _chk_acc,
     _chk_axis_equation,
     _chk_comp,
     _chk_contact_velocity,
-    _chk_d_g_positive,
     _chk_deriverouth,
     _chk_e1,
     _chk_energy,
@@ -48,39 +32,11 @@ from .errata_evidence import (  # noqa: F401 - the checks of the records
     _chk_intro_energy_rate,
     _chk_intro_jellett,
     _chk_jellett,
-    _chk_list_a,
-    _chk_list_b_V,
-    _chk_list_b_g,
-    _chk_list_b_motions,
-    _chk_list_c_V,
-    _chk_list_c_d2V,
-    _chk_list_c_p_alpha,
-    _chk_list_c_p_claims,
-    _chk_list_c_pole,
-    _chk_list_d_D,
-    _chk_list_d_V,
-    _chk_list_d_d2V,
-    _chk_list_d_phidot,
-    _chk_list_d_q_claims,
-    _chk_list_f_cusps,
-    _chk_list_f_hprime,
-    _chk_list_f_hzero,
-    _chk_list_f_iii,
-    _chk_list_f_phidot,
-    _chk_lt_VLT,
-    _chk_lt_a,
-    _chk_lt_b,
-    _chk_lt_c,
-    _chk_lt_e,
-    _chk_lt_integrals,
-    _chk_lt_kinds,
     _chk_newton_euler,
     _chk_normal_force,
     _chk_omega,
     _chk_omega_dot_L,
     _chk_omega_ref,
-    _chk_phidot,
-    _chk_pole_ratio,
     _chk_proof_adot,
     _chk_proof_energy_rate,
     _chk_proof_omega_inverse,
@@ -89,9 +45,6 @@ from .errata_evidence import (  # noqa: F401 - the checks of the records
     _chk_prop2_E,
     _chk_routh,
     _chk_routh_Ddot,
-    _chk_separation,
-    _chk_sepeq_V,
-    _chk_sepeq_g,
     _chk_submanifold,
     _chk_vertical_constraint,
     _comp1,
@@ -99,7 +52,51 @@ from .errata_evidence import (  # noqa: F401 - the checks of the records
     _comp3,
     _phdd_paper,
     _thdd_paper,
-    _w3d_paper)
+    _w3d_paper,
+)
+from .separation_checks import (  # noqa: F401 - the checks of the records
+    _chk_d_g_positive,
+    _chk_list_a,
+    _chk_list_b_g,
+    _chk_list_b_motions,
+    _chk_list_b_V,
+    _chk_list_c_d2V,
+    _chk_list_c_p_alpha,
+    _chk_list_c_p_claims,
+    _chk_list_c_pole,
+    _chk_list_c_V,
+    _chk_list_d_D,
+    _chk_list_d_d2V,
+    _chk_list_d_phidot,
+    _chk_list_d_q_claims,
+    _chk_list_d_V,
+    _chk_list_f_cusps,
+    _chk_list_f_hprime,
+    _chk_list_f_hzero,
+    _chk_list_f_iii,
+    _chk_list_f_phidot,
+    _chk_lt_a,
+    _chk_lt_b,
+    _chk_lt_c,
+    _chk_lt_e,
+    _chk_lt_integrals,
+    _chk_lt_kinds,
+    _chk_lt_VLT,
+    _chk_phidot,
+    _chk_pole_ratio,
+    _chk_separation,
+    _chk_sepeq_g,
+    _chk_sepeq_V,
+    _chk_V_lines,
+)
+from .numeric_claims import (  # noqa: F401 - the checks of the records
+    _chk_atlas_above,
+    _chk_atlas_f_g,
+    _chk_atlas_lines_e_h,
+    _chk_atlas_surface_precessions,
+    _chk_final_stationary,
+    _chk_list_f_iii_loops,
+)
 
 __all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
            "markdown_table", "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels"]
@@ -110,7 +107,7 @@ VERDICTS = ("correct", "wrong", "claim holds", "claim fails")
 #: (override with the environment variable TTLIB_PAPER_TEX)
 PAPER_TEX = Path(os.environ.get(
     "TTLIB_PAPER_TEX",
-    Path(__file__).resolve().parents[2] / "paper" / "glad-petersson-rauch-wojciechowski-2007.tex"))
+    Path(__file__).resolve().parents[3] / "paper" / "glad-petersson-rauch-wojciechowski-2007.tex"))
 
 #: the equation labels of the paper (what :func:`paper_equation_labels` finds in the source)
 PAPER_EQUATION_LABELS = frozenset({

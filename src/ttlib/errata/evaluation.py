@@ -111,7 +111,7 @@ def kane_vectors() -> dict[str, sp.Matrix]:
     ``<key>_dot`` their total time derivatives, which contain the plain
     acceleration symbols of :func:`acc_symbols`.
     """
-    from . import kane as K
+    from .. import kane as K
     S = K.kane_system()
     N, B = S["N"], S["B"]
     P = K.plain_symbols()
@@ -162,7 +162,7 @@ class Ctx:
     """
 
     def __init__(self, params: dict, state: Sequence[sp.Expr]):
-        from . import kane as K
+        from .. import kane as K
         P = K.plain_symbols()
         for k, v in params.items():
             setattr(self, k, v)
@@ -279,7 +279,7 @@ def dot(a: sp.Matrix, b: sp.Matrix) -> sp.Expr:
 
 def energy_at(params: dict, theta: sp.Expr, theta_dot: sp.Expr, phi_dot: sp.Expr, omega3: sp.Expr) -> sp.Expr:
     """Kane's energy (:func:`ttlib.kane.kane_energy`) at the given numbers."""
-    from . import kane as K
+    from .. import kane as K
     P = K.plain_symbols()
     subs = {K.PARAMETERS[k]: v for k, v in params.items()}
     subs.update({P["theta"]: theta, P["theta_dot"]: theta_dot, P["phi_dot"]: phi_dot, P["omega_3"]: omega3})

@@ -1,0 +1,475 @@
+r"""The exact checks of section 4 of the paper (separation equation, special motions, the
+Lagrange top), one per record of :mod:`ttlib.errata`, by exact (sympy) arithmetic."""
+from __future__ import annotations
+
+import random
+from functools import lru_cache
+
+import sympy as sp
+
+from . import evaluation as X
+from .evaluation import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+from .states import (  # noqa: F401
+    _D, _dfun, _g_ref, _g_sepeq, _lam, _lt_compare, _lt_integrals, _lt_symbols, _states_both0, _states_D0, _states_lambda0, _V_ref, _V_sepeq,
+)
+
+
+# --- section 4 ----------------------------------------------------------------------------
+
+def _chk_phidot():
+    return compare(lambda c: c.phd, lambda c: (_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
+                   detail="phi_dot from Jellett's integral against the state's phi_dot")
+
+
+def _chk_separation():
+    return compare(lambda c: c.E, lambda c: _g_sepeq(c, c.z) * c.thd**2 + _V_sepeq(c, c.z, _D(c), _lam(c)),
+                   detail="g theta_dot^2 + V(z, D, lambda) (printed g, V) against Kane's energy")
+
+
+def _chk_sepeq_g():
+    return compare(_g_ref, lambda c: _g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
+
+
+def _chk_sepeq_V():
+    return compare(_V_ref, lambda c: _V_sepeq(c, c.z, _D(c), _lam(c)),
+                   detail="against Kane's energy at theta_dot = 0, with D and lambda of the state")
+
+
+def _chk_d_g_positive():
+    rng = random.Random(7)
+    zz = sp.Symbol("z")
+    worst = []
+    n = 40
+    for _ in range(n):
+        al = sp.Rational(rng.randint(1, 999), 1000)
+        be = sp.Rational(rng.randint(1, 5000), 1000)
+        ga = sp.Rational(rng.randint(1, 5000), 1000)
+        d = ga + be * (al - zz) ** 2 + be * ga * (1 - zz**2)
+        gz = be * ((al - zz) ** 2 + 1 - zz**2) + ga          # 2 g / I3
+        cands = [sp.S(-1), sp.S(1)] + [r for r in sp.solve(sp.diff(d, zz), zz) if -1 < r < 1]
+        worst.append(min(min(d.subs(zz, r) for r in cands), min(gz.subs(zz, r) for r in (-1, 1))))
+    return claim(all(w > 0 for w in worst), None, n,
+                 "exact minima of d(z) (endpoints and stationary point) and of the linear 2g/I3 over [-1, 1] "
+                 f"at {n} random (alpha, beta, gamma): all positive")
+
+
+def _kpm(c, sgn):
+    """(gamma + beta (1 ± alpha)^2)^(1/2)."""
+    return sp.sqrt(c.gamma + c.beta * (1 + sgn * c.alpha) ** 2)
+
+
+def _chk_pole_ratio():
+    ok, n = True, 0
+    for c in contexts():
+        lam = sp.Rational(3, 7)
+        for sgn, z in ((+1, -1), (-1, 1)):
+            D = -lam / (c.alpha + sgn) * _kpm(c, sgn)
+            M = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D
+            M2 = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D * sp.Rational(11, 10)
+            ok &= sp.simplify(M) == 0 and sp.simplify(M2) != 0
+            n += 1
+    return claim(ok, None, n, "the numerator lambda sqrt(d) + (alpha - z) D of the only singular term vanishes at "
+                              "z = -/+1 exactly on the printed ratios (alpha ± 1) and not 10% off them")
+
+
+def _V_line_printed(c, sgn, z, lam):
+    d = _dfun(c, z)
+    kg = sp.sqrt(c.gamma + c.beta * (c.gamma + sgn) ** 2)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        kg**2 * (c.beta * (1 - z**2) + 1)
+        + (sp.sqrt(d) - (c.alpha - z) * kg) ** 2 / (c.gamma**2 * (1 - z**2))
+        - (sp.sqrt(d) * ap - (c.alpha - z) * k) / c.gamma * 2 * c.beta * (c.alpha - z) * k)
+
+
+def _V_line_corrected(c, sgn, z, lam):
+    d = _dfun(c, z)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    N = sp.sqrt(d) * ap - (c.alpha - z) * k
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        k**2 * (c.beta * (1 - z**2) + 1)
+        + N**2 * (c.beta * (c.alpha - z) ** 2 + c.gamma) / (c.gamma**2 * (1 - z**2))
+        - 2 * c.beta * k * (c.alpha - z) * N / c.gamma)
+
+
+def _V_line_gamma_only(c, sgn, z, lam):
+    """Printed form with only (gamma ± 1) -> (alpha ± 1): still wrong."""
+    d = _dfun(c, z)
+    k = _kpm(c, sgn)
+    ap = c.alpha + sgn
+    return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
+        k**2 * (c.beta * (1 - z**2) + 1)
+        + (sp.sqrt(d) - (c.alpha - z) * k) ** 2 / (c.gamma**2 * (1 - z**2))
+        - (sp.sqrt(d) * ap - (c.alpha - z) * k) / c.gamma * 2 * c.beta * (c.alpha - z) * k)
+
+
+def _line_cases():
+    out = []
+    for i, c in enumerate(contexts()):
+        lam = sp.Rational(c.I3 * 100) * (1 if i % 2 else -1) * sp.Rational(7, 5)
+        for sgn in (+1, -1):
+            D = -lam / (c.alpha + sgn) * _kpm(c, sgn)
+            w3 = D / (c.I3 * sp.sqrt(c.d))
+            phd = (lam + (c.alpha - c.z) * c.I3 * w3) / (c.I1 * c.s**2)
+            ref = energy_at(c.params, c.theta, 0, phd, w3)
+            out.append((c, sgn, lam, ref))
+    return out
+
+
+def _chk_V_lines():
+    cases = _line_cases()
+
+    def worst(f):
+        return max(X.residual(f(c, sgn, c.z, lam), ref) for c, sgn, lam, ref in cases)
+    rp, rc, rg = worst(_V_line_printed), worst(_V_line_corrected), worst(_V_line_gamma_only)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases),
+                    "against Kane's energy at theta_dot = 0 on both lines (50 digits); replacing only "
+                    f"(gamma ± 1) by (alpha ± 1) still leaves a residual {rg:.3g}")
+
+
+# --- Lagrange top -----------------------------------------------------------------------
+
+def _chk_lt_integrals():
+    def printed(S):
+        th, thd, phd, psd, I1, I3, mgl = (S[k] for k in ("th", "thd", "phd", "psd", "I1", "I3", "mgl"))
+        w3 = psd + phd * sp.cos(th)
+        return (I3 * w3, I1 * phd * sp.sin(th) ** 2 + I3 * sp.cos(th) * w3,
+                I1 * phd * sp.sin(th) ** 2 + I3 * w3 * sp.cos(th),
+                sp.Rational(1, 2) * I1 * (thd**2 + phd**2 * sp.sin(th) ** 2) + sp.Rational(1, 2) * I3 * w3**2
+                + mgl * sp.cos(th))
+
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (L3, Lz, Lz, E)
+    return _lt_compare(ref, printed, detail="L3 = dL/dpsi_dot, Lz = dL/dphi_dot (cyclic angles), "
+                                            "E = sum qdot dL/dqdot - L")
+
+
+def _chk_lt_VLT():
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (2 / S["I1"] * (E - L3**2 / (2 * S["I3"])) - S["thd"] ** 2,)
+
+    def printed(S):
+        L3, Lz, _ = _lt_integrals(S)
+        th = S["th"]
+        return ((Lz - L3 * sp.cos(th)) ** 2 / (S["I1"] ** 2 * sp.sin(th) ** 2) + 2 * S["mgl"] / S["I1"] * sp.cos(th),)
+    return _lt_compare(ref, printed, detail="V_LT against (2/I1)(E - L3^2/(2 I3)) - theta_dot^2, "
+                                            "i.e. theta_dot^2 + V_LT is constant")
+
+
+def _chk_lt_a():
+    def ref(S):
+        L3, Lz, _ = _lt_integrals(S)
+        return (Lz, Lz)
+
+    def pm(S):
+        return sp.cos(S["th"])        # +1 at theta = 0, -1 at theta = pi
+
+    def printed(S):
+        L3, _, _ = _lt_integrals(S)
+        return (pm(S) * L3, S["I3"] * (S["psd"] + pm(S) * S["phd"]))
+
+    def corrected(S):
+        L3, _, _ = _lt_integrals(S)
+        return (pm(S) * L3, pm(S) * S["I3"] * (S["psd"] + pm(S) * S["phd"]))
+    return _lt_compare(ref, printed, corrected, poles=True,
+                       detail="Lz at theta = 0 (upper sign) and theta = pi (lower sign) against ±L3 and "
+                              "I3(psi_dot ± phi_dot)")
+
+
+def _chk_lt_b():
+    def ref(S):
+        return (0,)
+
+    def printed(S):
+        th = S["th"]
+        L3, Lz = 0, 0
+        return ((Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2),)
+    ev = _lt_compare(ref, printed, detail="phi_dot = (Lz - L3 cos theta)/(I1 sin^2 theta) = 0 when L3 = Lz = 0, "
+                                          "so the axis moves in a fixed vertical plane")
+    return ev
+
+
+def _chk_lt_c():
+    def ref(S):
+        _, Lz, E = _lt_integrals(S)
+        return (E.subs({S["thd"]: 0, S["psd"]: -S["phd"] * sp.cos(S["th"])}),)
+
+    def printed(S):
+        Lz = S["I1"] * S["phd"] * sp.sin(S["th"]) ** 2
+        return (Lz**2 / (2 * S["I1"] * sp.sin(S["th"]) ** 2) + S["mgl"] * sp.cos(S["th"]),)
+    return _lt_compare(ref, printed, detail="E at a turning point (theta_dot = 0) with omega3 = 0")
+
+
+def _chk_lt_e():
+    def ref(S):
+        L3, Lz, E = _lt_integrals(S)
+        return (E.subs(S["thd"], 0), S["phd"])
+
+    def printed(S):
+        L3, Lz, _ = _lt_integrals(S)
+        th = S["th"]
+        return ((Lz - L3 * sp.cos(th)) ** 2 / (2 * S["I1"] * sp.sin(th) ** 2) + L3**2 / (2 * S["I3"])
+                + S["mgl"] * sp.cos(th), (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2))
+    return _lt_compare(ref, printed, detail="E at theta_dot = 0 and phi_dot against the integrals")
+
+
+def _chk_lt_kinds():
+    S = _lt_symbols()
+    L3, Lz, _ = _lt_integrals(S)
+    th = S["th"]
+    phidot = (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2)
+    ident = sp.simplify(phidot * S["I1"] * sp.sin(th) ** 2 / L3 - (Lz / L3 - sp.cos(th))) == 0
+    return claim(ident, None, 1, "phi_dot = L3 (Lz/L3 - cos theta)/(I1 sin^2 theta): it vanishes exactly where "
+                                 "cos theta = Lz/L3, so the sign pattern at theta_1, theta_2 is that of (i)-(iii)")
+
+
+# --- special motions of the rolling top ----------------------------------------------------
+
+def _pole_contexts(theta):
+    out = []
+    for c in contexts():
+        new = object.__new__(Ctx)
+        new.__dict__.update(c.__dict__)
+        new.c, new.s, new.z = sp.cos(theta), sp.sin(theta), sp.cos(theta)
+        new.d = _dfun(c, new.z)
+        out.append(new)
+    return tuple(out)
+
+
+def _chk_list_a():
+    res = []
+    for th, sgn in ((sp.S.Zero, -1), (sp.pi, +1)):
+        states = _pole_contexts(th)
+        res.append(compare(lambda c: _D(c) / _lam(c),
+                           lambda c, sgn=sgn: -1 / (c.alpha + sgn) * _kpm(c, sgn), states=states))
+    rp = max(e.printed_residual for e in res)
+    return Evidence(rp <= X.TOL, None, rp, None, sum(e.n for e in res),
+                    "D/lambda = I3 omega3 sqrt(d(±1)) / (-(alpha ∓ 1) I3 omega3) at theta = 0 (upper sign) "
+                    "and theta = pi (lower sign)")
+
+
+def _chk_list_b_g():
+    return compare(_g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
+                   lambda c: (c.I1 + c.m * c.R**2 * ((c.alpha - c.c) ** 2 + 1 - c.c**2)) / 2,
+                   states=_states_both0(), detail="against the theta_dot^2 coefficient of Kane's energy")
+
+
+def _chk_list_b_V():
+    return compare(_V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=_states_both0(),
+                   detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
+
+
+def _chk_list_b_motions():
+    return compare(lambda c: _lam(c), lambda c: c.I1 * c.phd * c.s**2, states=_states_D0(),
+                   detail="with D = 0 (omega3 = 0, as d > 0) Jellett's integral is I1 phi_dot sin^2(theta): "
+                          "lambda = 0 forces phi_dot = 0 or sin(theta) = 0")
+
+
+def _chk_list_d_phidot():
+    return compare(lambda c: c.phd, lambda c: _lam(c) / (c.I1 * c.s**2), states=_states_D0(),
+                   detail="phi_dot of states with omega3 = 0 against lambda/(I1 sin^2 theta)")
+
+
+def _V_c(c, z, D, power):
+    d = _dfun(c, z)
+    return D**2 / (2 * c.I3 * d) * (
+        c.beta * (1 - z**2) + 1
+        + (c.alpha - z) ** 2 / (c.gamma**2 * (1 - z**2) ** power) * (c.beta * (c.alpha - z) ** 2 + c.gamma)
+        + 2 * c.beta * (c.alpha - z) ** 2 / c.gamma) + c.m * c.g * c.R * (1 - c.alpha * z)
+
+
+def _chk_list_c_V():
+    return compare(_V_ref, lambda c: _V_c(c, c.z, _D(c), 2), lambda c: _V_c(c, c.z, _D(c), 1),
+                   states=_states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
+
+
+def _chk_list_c_pole():
+    zz = sp.Symbol("z")
+    ok, n = True, 0
+    for c in contexts():
+        D = sp.Rational(1, 3)
+        for z0 in (1, -1):
+            lim = sp.limit(sp.factor((1 - zz**2) * _V_c(c, zz, D, 1)), zz, z0)
+            ok &= bool(lim > 0)
+            n += 1
+    return claim(ok, None, n, "(1 - z^2) V(z, D, 0) tends to a positive limit at z = ±1 (D != 0), so V -> +infinity")
+
+
+_z = sp.Symbol("z")
+_Dsym, _lsym = sp.symbols("D lambda")
+
+
+def _p(al, z=_z):
+    return z**3 - sp.Rational(3, 2) * (1 + al**2) / al * z**2 + 3 * z - (1 + al**2) / (2 * al)
+
+
+def _q(al, r, z=_z):
+    """q(z) with r = gamma/beta."""
+    return z**3 - 3 * (1 + al**2 + r) / (2 * al) * z**2 + 3 * z - (1 + al**2 + r) / (2 * al)
+
+
+def _zs():
+    return [sp.Rational(k, 7) for k in range(-6, 7)]
+
+
+def _chk_list_c_d2V():
+    states = contexts()
+    cases = []
+    for c in states:
+        d2 = sp.diff(_V_c(c, _z, _Dsym, 1), _z, 2)
+        for z0 in _zs()[::3]:
+            cases.append((c, z0, d2.subs(_z, z0)))
+
+    def pr(power):
+        return max(X.residual((-2 * _Dsym**2 * c.alpha / (c.I3 * c.gamma**2 * (1 - z0**2) ** power)
+                               * _p(c.alpha, z0)).subs(_Dsym, 1), ref.subs(_Dsym, 1))
+                   for c, z0, ref in cases)
+    rp, rc = pr(1), pr(3)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases),
+                    "against d^2/dz^2 of the (checked) V(z, D, 0), exact at rational z")
+
+
+def _chk_list_c_p_alpha():
+    rng = random.Random(3)
+    als = [sp.Rational(rng.randint(1, 999), 1000) for _ in range(20)]
+    rp = max(X.residual(-(a**2 - 1) / (2 * a), _p(a, a)) for a in als)
+    rc = max(X.residual(-(a**2 - 1) ** 2 / (2 * a), _p(a, a)) for a in als)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(als),
+                    "p(alpha) evaluated exactly; note -(alpha^2-1)/(2 alpha) > 0 for 0 < alpha < 1, "
+                    "contradicting the printed '< 0'")
+
+
+def _chk_list_c_p_claims():
+    rng = random.Random(5)
+    al = sp.Symbol("alpha", positive=True)
+    ok = sp.simplify(sp.diff(_p(al), _z) - 3 * (_z**2 - (1 + al**2) / al * _z + 1)) == 0
+    ok &= set(sp.solve(sp.diff(_p(al), _z), _z)) == {al, 1 / al}
+    n = 0
+    for _ in range(20):
+        a = sp.Rational(rng.randint(1, 999), 1000)
+        P = sp.Poly(_p(a), _z)
+        ok &= P.eval(0) < 0
+        ok &= P.count_roots(-1, 1) == 0 and sp.diff(_p(a), _z, 2).subs(_z, a) < 0
+        n += 1
+    # convexity: the (corrected) second derivative is positive on (-1, 1)
+    for c in contexts():
+        d2 = sp.diff(_V_c(c, _z, 1, 1), _z, 2)
+        ok &= all(d2.subs(_z, z0) > 0 for z0 in _zs())
+    return claim(ok, None, n + len(contexts()),
+                 "p'(z) identity, zeros alpha and 1/alpha, p(0) < 0, p''(alpha) < 0 (local maximum), no root of p "
+                 "in [-1, 1] (Sturm count), and d^2V/dz^2 > 0 at 13 points in (-1, 1)")
+
+
+def _chk_list_d_D():
+    return compare(lambda c: _D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
+                   detail="squares against Routh's D = I3 omega3 sqrt(d) (harmless: both vanish iff omega3 = 0)")
+
+
+def _V_d(c, z, lam, printed):
+    den = 2 * c.I1 * (1 - z**2) * sp.acos(z) if printed else 2 * c.I1**2 * (1 - z**2)
+    return lam**2 / den * (c.m * c.R**2 * (c.alpha - z) ** 2 + c.I1) + c.m * c.g * c.R * (1 - c.alpha * z)
+
+
+def _chk_list_d_V():
+    return compare(_V_ref, lambda c: _V_d(c, c.z, _lam(c), True), lambda c: _V_d(c, c.z, _lam(c), False),
+                   states=_states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
+                                               "(50 digits: the printed form contains theta = arccos z)")
+
+
+def _chk_list_d_d2V():
+    cases = []
+    for c in contexts():
+        d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
+        for z0 in _zs()[::3]:
+            cases.append((c, z0, d2.subs(_z, z0)))
+    rp = max(X.residual(-2 * c.m * c.R**2 * c.alpha / (c.I1**2 * (1 - z0**2) ** 3)
+                        * _q(c.alpha, c.gamma / c.beta, z0), ref) for c, z0, ref in cases)
+    return Evidence(rp <= X.TOL, None, rp, None, len(cases),
+                    "against d^2/dz^2 of the (corrected, checked) V(z, 0, lambda) with lambda = 1, exact")
+
+
+def _chk_list_d_q_claims():
+    rng = random.Random(11)
+    ok, n = True, 0
+    for _ in range(25):
+        a = sp.Rational(rng.randint(1, 999), 1000)
+        r = sp.Rational(rng.randint(1, 20000), 1000)
+        P = sp.Poly(_q(a, r), _z)
+        roots = sp.real_roots(P)
+        ok &= len(roots) == 1 and roots[0] > 1 and P.count_roots(-1, 1) == 0 and P.eval(0) < 0
+        n += 1
+    for c in contexts():
+        d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
+        ok &= all(d2.subs(_z, z0) > 0 for z0 in _zs())
+    return claim(ok, None, n + len(contexts()),
+                 "q has exactly one real root and it exceeds 1 (exact real-root isolation) at 25 random "
+                 "(alpha, gamma/beta); d^2V/dz^2 > 0 at 13 points of (-1, 1)")
+
+
+def _chk_list_f_phidot():
+    return compare(lambda c: c.phd,
+                   lambda c: _D(c) / (c.I1 * c.s**2) * (_lam(c) / _D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
+                   detail="against the state's phi_dot, with D and lambda of the state")
+
+
+def _h_cases():
+    out = []
+    for c in contexts():
+        h = (c.alpha - _z) / sp.sqrt(_dfun(c, _z))
+        dh = sp.diff(h, _z)
+        for z0 in _zs()[::2]:
+            out.append((c, z0, dh.subs(_z, z0)))
+    return out
+
+
+def _chk_list_f_hprime():
+    cases = _h_cases()
+
+    def f(sign):
+        return max(X.residual(sign * c.gamma * (1 + c.beta - c.beta * c.alpha * z0) / _dfun(c, z0) ** sp.Rational(3, 2),
+                              ref) for c, z0, ref in cases)
+    rp, rc = f(1), f(-1)
+    return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases), "against sympy's derivative of (alpha - z)/sqrt(d(z))")
+
+
+def _chk_list_f_hzero():
+    ok = True
+    for c in contexts():
+        root = sp.solve(1 + c.beta - c.beta * c.alpha * _z, _z)[0]
+        ok &= root == 1 / c.alpha + 1 / (c.alpha * c.beta) and root > 1
+    return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1")
+
+
+def _chk_list_f_cusps():
+    """At a latitude with phi_dot = 0 = theta_dot (lambda = -h(z_c) D), is V increasing in theta?"""
+    signs = []
+    for c in contexts():
+        for zc in (c.z, -c.z / 2 + sp.Rational(1, 5)):
+            D = _D(c)
+            lam = -(c.alpha - zc) / sp.sqrt(_dfun(c, zc)) * D
+            dVdz = sp.diff(_V_sepeq(c, _z, D, lam), _z).subs(_z, zc)
+            signs.append(sp.sign(sp.N(dVdz, 50)))
+    # dV/dtheta = -sin(theta) dV/dz > 0: the motion lies at theta <= theta_c, so theta_c = theta_2
+    at_theta1 = sum(bool(s > 0) for s in signs)
+    at_theta2 = sum(bool(s < 0) for s in signs)
+    return claim(at_theta1 == len(signs), at_theta2 == len(signs), len(signs),
+                 f"dV/dtheta at the latitude theta_c where phi_dot = 0 (50 digits): positive in {at_theta2} of "
+                 f"{len(signs)} cases, so E = V(theta_c) is reached from below at the larger turning angle: "
+                 "the cusps lie on theta_2")
+
+
+def _chk_list_f_iii():
+    ok_sym = True
+    for c in contexts():
+        D, lam = _D(c), _lam(c)
+        ok_sym &= X.residual(_V_sepeq(c, c.z, -D, -lam), _V_sepeq(c, c.z, D, lam)) <= X.TOL
+    # corrected claim: h decreasing on (-1, 1), so lambda/D + h(cos theta) increases with theta
+    ok_mono = all(ref < 0 for _, _, ref in _h_cases())
+    return claim(False if ok_sym else True, ok_mono and ok_sym, len(contexts()),
+                 "V(z, -D, -lambda) = V(z, D, lambda) exactly while phi_dot changes sign: (D, lambda) and "
+                 "(-D, -lambda) have the same theta_1, theta_2 and opposite phi_dot, so the printed sign pattern "
+                 "holds for one sign of D only; h' < 0 on (-1, 1) gives the corrected statement")
