@@ -9,7 +9,7 @@ from ttlib import TippeTop
 from ttlib import kane as K
 from ttlib import symbolic as S
 from ttlib.equations import euler_rhs
-from ttlib.errata.evaluation import _params, _rational  # the same random exact tops as the errata checks
+from ttlib.errata.evaluation import random_parameters, random_rational  # the same random exact tops as the errata checks
 from ttlib.integrals import integrals
 
 NAMES = ("theta_ddot", "phi_ddot", "omega3_dot")
@@ -27,7 +27,7 @@ def _circle_angle(rng, min_sin=sp.Rational(1, 10), sign=1):
 
 def _rates(rng, params):
     w0 = int(sp.sqrt(params["g"] / params["R"])) + 1     # rates of order sqrt(g/R), kept rational
-    return (w0 * _rational(rng, -2, 2), w0 * _rational(rng, -4, 4), w0 * _rational(rng, -10, 10))
+    return (w0 * random_rational(rng, -2, 2), w0 * random_rational(rng, -4, 4), w0 * random_rational(rng, -10, 10))
 
 
 def _exact_cases():
@@ -35,7 +35,7 @@ def _exact_cases():
     rng = random.Random(20240607)
     cases = []
     for _ in range(N_STATES):
-        p = _params(rng)
+        p = random_parameters(rng)
         th = _circle_angle(rng)
         ph = _circle_angle(rng, min_sin=0, sign=rng.choice((-1, 1)))
         ps = _circle_angle(rng, min_sin=0, sign=rng.choice((-1, 1)))
@@ -48,9 +48,9 @@ def _generic_cases(n=8):
     rng = random.Random(7)
     cases = []
     for _ in range(n):
-        p = _params(rng)
-        th = _rational(rng, 0.1, 3.04)
-        cases.append((p, (th, _rational(rng, -3.1, 3.1), _rational(rng, -3.1, 3.1)) + _rates(rng, p)))
+        p = random_parameters(rng)
+        th = random_rational(rng, 0.1, 3.04)
+        cases.append((p, (th, random_rational(rng, -3.1, 3.1), random_rational(rng, -3.1, 3.1)) + _rates(rng, p)))
     return cases
 
 

@@ -76,7 +76,7 @@ class Evidence:
 
 # --------------------------------------------------------------------------- states
 
-def _rational(rng: random.Random, lo: float, hi: float, den: int = 1000) -> sp.Rational:
+def random_rational(rng: random.Random, lo: float, hi: float, den: int = 1000) -> sp.Rational:
     return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
 
 
@@ -89,14 +89,14 @@ def _circle_angle(rng: random.Random, min_sin=sp.Rational(1, 10)) -> sp.Expr:
             return sp.acos(c)
 
 
-def _params(rng: random.Random) -> dict[str, sp.Rational]:
-    m = _rational(rng, 0.01, 0.5)
-    R = _rational(rng, 0.01, 0.1)
-    k3 = _rational(rng, 0.2, 0.7)
-    gamma = _rational(rng, 0.55, 1.6)
+def random_parameters(rng: random.Random) -> dict[str, sp.Rational]:
+    m = random_rational(rng, 0.01, 0.5)
+    R = random_rational(rng, 0.01, 0.1)
+    k3 = random_rational(rng, 0.2, 0.7)
+    gamma = random_rational(rng, 0.55, 1.6)
     I3 = k3 * m * R**2
-    return {"m": m, "R": R, "alpha": _rational(rng, 0.05, 0.95), "I1": gamma * I3, "I3": I3,
-            "g": _rational(rng, 1, 20, den=100)}
+    return {"m": m, "R": R, "alpha": random_rational(rng, 0.05, 0.95), "I1": gamma * I3, "I3": I3,
+            "g": random_rational(rng, 1, 20, den=100)}
 
 
 @lru_cache(maxsize=None)
@@ -197,10 +197,10 @@ def contexts(n: int = N_STATES, seed: int = 20070309) -> tuple[Ctx, ...]:
     rng = random.Random(seed)
     out = []
     for _ in range(n):
-        p = _params(rng)
+        p = random_parameters(rng)
         w0 = int(sp.sqrt(p["g"] / p["R"])) + 1
         state = (_circle_angle(rng), _circle_angle(rng, 0), _circle_angle(rng, 0),
-                 w0 * _rational(rng, -2, 2), w0 * _rational(rng, -4, 4), w0 * _rational(rng, -10, 10))
+                 w0 * random_rational(rng, -2, 2), w0 * random_rational(rng, -4, 4), w0 * random_rational(rng, -10, 10))
         out.append(Ctx(p, state))
     return tuple(out)
 

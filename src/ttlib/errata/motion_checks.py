@@ -2,33 +2,29 @@ r"""The exact checks of sections 1 to 3 of the paper (vectors, equations of moti
 one per record of :mod:`ttlib.errata`, against the Kane derivation at exact states."""
 from __future__ import annotations
 
-import random
-from functools import lru_cache
-
 import sympy as sp
 
-from . import evaluation as X
-from .evaluation import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+from .evaluation import compare, cross, dot
 from .states import (  # noqa: F401
-    _compare_sliding, _dfun, _lam, _oxa_dot,
+    compare_sliding, d_of_z, jellett_lam, oxa_dot,
 )
 
 
 # =========================================================================== the checks
 # --- section 1 / 2: vectors ----------------------------------------------------------
 
-def _chk_intro_jellett():
-    return compare(_lam, lambda c: -dot(c.L, c.a), lambda c: -dot(c.L, c.a) / c.R,
+def check_intro_jellett():
+    return compare(jellett_lam, lambda c: -dot(c.L, c.a), lambda c: -dot(c.L, c.a) / c.R,
                    detail="-L.a and -L.a/R against I1 phi_dot sin^2(theta) - (alpha - cos theta) I3 omega3")
 
 
-def _chk_intro_energy_rate():
-    return _compare_sliding(lambda s: dot(s["vA"], s["Ff"]),
+def check_intro_energy_rate():
+    return compare_sliding(lambda s: dot(s["vA"], s["Ff"]),
                             detail="dE/dt = m v_CM.dv_CM/dt + omega.dL/dt + m g v_CM.zhat with "
                                    "F = g_n zhat + F_f (vertical reaction, horizontal friction) against v_A.F_f")
 
 
-def _chk_omega_ref():
+def check_omega_ref():
     ref = lambda c: (cross(c.e1, c.e1_dot) + cross(c.e2, c.e2_dot) + cross(c.e3, c.e3_dot)) / 2  # noqa: E731
     return compare(ref, lambda c: -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3,
                    detail="frame angular velocity (1/2) sum e_i x de_i/dt of the frame (phi, theta) in the Kane model")
@@ -38,14 +34,14 @@ def _omega_ref(c):
     return -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3
 
 
-def _chk_omega():
+def check_omega():
     return compare(lambda c: (c.omega, c.omega),
                    lambda c: (_omega_ref(c) + c.psd * c.e3,
                               -c.phd * c.s * c.e1 + c.thd * c.e2 + (c.psd + c.phd * c.c) * c.e3),
                    detail="both forms against Kane's angular velocity B.ang_vel_in(N)")
 
 
-def _chk_frame_derivatives():
+def check_frame_derivatives():
     def printed(c):
         w = _omega_ref(c)
         return (cross(w, c.e1), c.phd * c.c * c.e2 - c.thd * c.e3,
@@ -59,19 +55,19 @@ def _P3(c):
     return c.e3 * c.e3.T
 
 
-def _chk_inertia_inverse():
+def check_inertia_inverse():
     return compare(lambda c: c.Imat.inv(),
                    lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1,
                    detail="against the matrix inverse of I1 1 + (I3 - I1) e3 e3^T")
 
 
-def _chk_newton_euler():
+def check_newton_euler():
     return compare(lambda c: c.L_dot, lambda c: cross(c.a, c.m * c.vC_dot + c.m * c.g * c.zhat),
                    detail="with F defined by (TTnewton), F = m dv_CM/dt + m g zhat, "
                           "(TTdynamic) dL/dt = a x F holds on Kane's motions")
 
 
-def _chk_axis_equation():
+def check_axis_equation():
     def printed(c):
         Iinv = (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1
         return (cross(c.omega, c.e3), cross(Iinv * c.L, c.e3),
@@ -80,9 +76,9 @@ def _chk_axis_equation():
     return compare(lambda c: (c.e3_dot,) * 4, printed, detail="every member of the chain against d(e3)/dt")
 
 
-def _chk_vertical_constraint():
+def check_vertical_constraint():
     def printed(c):
-        oxad = _oxa_dot(c)
+        oxad = oxa_dot(c)
         sdd = c.vC_dot
         return (dot(c.zhat, sdd + oxad),
                 dot(c.zhat, c.F - c.m * c.g * c.zhat + c.m * oxad),
@@ -91,7 +87,7 @@ def _chk_vertical_constraint():
                    detail="each member (with F = F_R, F_f = 0 when rolling) vanishes on Kane's motions")
 
 
-def _chk_contact_velocity():
+def check_contact_velocity():
     def printed(c):
         vA = c.vC + cross(c.omega, c.a)
         return (dot(c.zhat, c.vC + c.a_dot), dot(c.zhat, c.vC + cross(c.omega, c.a)), dot(c.zhat, vA),
@@ -101,14 +97,14 @@ def _chk_contact_velocity():
                           "(da/dt itself is R alpha omega x e3, not omega x a)")
 
 
-def _chk_normal_force():
-    return compare(lambda c: dot(c.zhat, c.F), lambda c: c.m * c.g - c.m * dot(c.zhat, _oxa_dot(c)),
+def check_normal_force():
+    return compare(lambda c: dot(c.zhat, c.F), lambda c: c.m * c.g - c.m * dot(c.zhat, oxa_dot(c)),
                    detail="against the vertical component of F = m dv_CM/dt + m g zhat")
 
 
-def _chk_submanifold():
+def check_submanifold():
     def printed(c):
-        oxad = _oxa_dot(c)
+        oxad = oxa_dot(c)
         vA_dot = c.vC_dot + oxad
         return (c.m * (vA_dot - oxad) - (c.F - c.m * c.g * c.zhat),
                 c.L_dot - cross(c.a, c.m * c.g * c.zhat + c.m * vA_dot - c.m * oxad),
@@ -119,9 +115,9 @@ def _chk_submanifold():
                    detail="residuals of (submanifold1)-(submanifold3), v_A and dv_A/dt on Kane's motions")
 
 
-def _chk_prop1():
+def check_prop1():
     def printed(c):
-        oxad = _oxa_dot(c)
+        oxad = oxa_dot(c)
         return (cross(c.a, c.m * c.g * c.zhat - c.m * oxad), cross(c.omega, c.e3),
                 -c.m * oxad + c.m * c.g * c.zhat)
     return compare(lambda c: (c.L_dot, c.e3_dot, c.F), printed,
@@ -130,20 +126,20 @@ def _chk_prop1():
 
 # --- section 3 ------------------------------------------------------------------------
 
-def _chk_frame_components():
+def check_frame_components():
     return compare(lambda c: (c.zhat, c.a, c.omega),
                    lambda c: (-c.s * c.e1 + c.c * c.e3, c.R * (c.s * c.e1 + (c.alpha - c.c) * c.e3),
                               -c.phd * c.s * c.e1 + c.thd * c.e2 + c.w3 * c.e3),
                    detail="zhat, a = R(alpha e3 - zhat) and omega of the Kane model")
 
 
-def _comp1(c):
+def comp1(c):
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return (c.I3 * c.w3 * c.thd - 2 * c.I1 * c.phd * c.thd * cc - c.I1 * c.phdd * s
             + mR2 * A * (-c.phdd * s * A - 2 * c.phd * c.thd * cc * A - c.w3d * s - c.w3 * c.thd * cc))
 
 
-def _comp2(c):
+def comp2(c):
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return (c.I1 * c.thdd - c.I1 * c.phd**2 * s * cc + c.I3 * c.w3 * c.phd * s
             + mR2 * s * (c.thd**2 * c.alpha + c.w3 * c.phd * s**2 + c.thdd * s + c.phd**2 * s**2 * A)
@@ -151,12 +147,12 @@ def _comp2(c):
             + c.alpha * c.m * c.g * c.R * s)
 
 
-def _comp3(c):
+def comp3(c):
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return c.I3 * c.w3d + mR2 * s * (2 * c.phd * c.thd * cc * A + c.phdd * s * A + c.w3d * s + c.w3 * c.thd * cc)
 
 
-def _chk_comp(f):
+def check_comp(f):
     return lambda: compare(lambda c: 0, f, detail="lhs - rhs at Kane's accelerations (exactly zero if correct)")
 
 
@@ -165,25 +161,25 @@ def _den(c):
     return c.I1 * c.I3 + mR2 * c.I1 * c.s**2 + mR2 * c.I3 * (c.alpha - c.c) ** 2
 
 
-def _thdd_paper(c):
+def thdd_paper(c):
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return s / (c.I1 + mR2 * (A**2 + s**2)) * (
         c.phd**2 * (-mR2 * A * (1 - c.alpha * cc) + c.I1 * cc)
         + c.w3 * c.phd * (mR2 * (c.alpha * cc - 1) - c.I3) - mR2 * c.thd**2 * c.alpha - c.m * c.R * c.alpha * c.g)
 
 
-def _phdd_paper(c):
+def phdd_paper(c):
     mR2 = c.m * c.R**2
     return (c.w3 * c.thd / c.s * (c.I3**2 + mR2 * c.I3 * (1 - c.alpha * c.c)) / _den(c)
             - 2 * c.phd * c.thd * c.c / c.s)
 
 
-def _w3d_paper(c):
+def w3d_paper(c):
     mR2 = c.m * c.R**2
     return -c.w3 * c.thd * c.s * (mR2 * c.I3 * (c.alpha - c.c) + mR2 * c.I1 * c.c) / _den(c)
 
 
-def _chk_acc(f, name):
+def check_acc(f, name):
     return lambda: compare(lambda c: getattr(c, name), f, detail=f"against Kane's {name}")
 
 
@@ -193,13 +189,13 @@ def _d_dot(c):
     return dprime * (-c.s * c.thd)
 
 
-def _chk_routh():
+def check_routh():
     # D = I3 w3 sqrt(d): dD/dt * 2 sqrt(d) / I3 = 2 dw3/dt d + w3 dd/dt (rational)
     return compare(lambda c: 0, lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c),
                    detail="d/dt of I3 omega3 sqrt(d) along Kane's motions, times 2 sqrt(d)/I3")
 
 
-def _chk_jellett():
+def check_jellett():
     def dlam(c):
         return (c.I1 * (c.phdd * c.s**2 + 2 * c.phd * c.s * c.c * c.thd)
                 - c.s * c.thd * c.I3 * c.w3 - (c.alpha - c.c) * c.I3 * c.w3d)
@@ -217,7 +213,7 @@ def _E_paper(c, phd=None, w3=None, thd=None):
             + c.m * c.g * c.R * (1 - c.alpha * c.c))
 
 
-def _chk_energy():
+def check_energy():
     return compare(lambda c: c.E, _E_paper, detail="against Kane's T + m g z_C (RigidBody.kinetic_energy)")
 
 
@@ -226,7 +222,7 @@ def _D2_bracket(c, cz):
     return c.I1 * c.I3 + mR2 * c.I3 * (c.alpha - cz) ** 2 + mR2 * c.I1 * (1 - cz**2)
 
 
-def _chk_prop2_D():
+def check_prop2_D():
     return compare(lambda c: ((c.I3 * c.w3) ** 2 * c.d,) * 2,
                    lambda c: (dot(c.omega, c.e3) ** 2 * _D2_bracket(c, dot(c.zhat, c.e3)),
                               c.w3**2 * (c.I1 * c.I3 + c.m * c.R**2 * c.I3 * (c.alpha - c.c) ** 2
@@ -234,32 +230,32 @@ def _chk_prop2_D():
                    detail="squares of both forms against (I3 omega3)^2 d, the conserved Routh integral")
 
 
-def _chk_prop2_E():
+def check_prop2_E():
     return compare(lambda c: (c.E, c.E),
                    lambda c: (c.m * dot(c.vC, c.vC) / 2 + dot(c.omega, c.L) / 2 + c.m * c.g * c.s_z[0],
                               _E_paper(c)),
                    detail="vector and coordinate forms against Kane's energy (s.zhat = height of CM)")
 
 
-def _chk_proof_adot():
+def check_proof_adot():
     return compare(lambda c: c.a_dot, lambda c: c.alpha * c.e3_dot - c.R * sp.zeros(3, 1),
                    lambda c: c.R * (c.alpha * c.e3_dot - sp.zeros(3, 1)),
                    detail="da/dt against alpha d(e3)/dt - R d(zhat)/dt and R(alpha d(e3)/dt - d(zhat)/dt)")
 
 
-def _chk_proof_omega_inverse():
+def check_proof_omega_inverse():
     return compare(lambda c: c.omega,
                    lambda c: (sp.eye(3) + (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
                    lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
                    detail="I^{-1} L with '+' (printed) and '-' against Kane's omega")
 
 
-def _chk_omega_dot_L():
+def check_omega_dot_L():
     return compare(lambda c: dot(c.omega, c.L_dot), lambda c: dot(c.omega_dot, c.L),
                    detail="both sides along Kane's motions")
 
 
-def _chk_proof_energy_rate():
+def check_proof_energy_rate():
     def chain(sign):
         def f(s):
             c, F, vA, vCM = s["c"], s["F"], s["vA"], s["vCM"]
@@ -267,28 +263,28 @@ def _chk_proof_energy_rate():
             return (dot(F, vA) - dot(oxa, F) + sign * dot(F, oxa)
                     + c.m * c.g * dot(vCM + oxa, c.zhat) - c.m * c.g * dot(vA, c.zhat))
         return f
-    return _compare_sliding(chain(-1), chain(+1),
+    return compare_sliding(chain(-1), chain(+1),
                             detail="the middle member with -F.(omega x a) (printed) and +F.(omega x a) against "
                                    "m v.dv/dt + omega.dL/dt + m g ds/dt.zhat; the end member F.v_A agrees")
 
 
-def _chk_routh_Ddot():
+def check_routh_Ddot():
     def printed(c):
         z = dot(c.zhat, c.e3)
         dprime = -2 * c.beta * (c.alpha - z) - 2 * c.beta * c.gamma * z
-        return 2 * dot(c.omega_dot, c.e3) * _dfun(c, z) + dot(c.omega, c.e3) * dprime
+        return 2 * dot(c.omega_dot, c.e3) * d_of_z(c, z) + dot(c.omega, c.e3) * dprime
 
     def corrected(c):
         z = dot(c.zhat, c.e3)
         dprime = -2 * c.beta * (c.alpha - z) - 2 * c.beta * c.gamma * z
-        return (2 * dot(c.omega_dot, c.e3) * _dfun(c, z)
+        return (2 * dot(c.omega_dot, c.e3) * d_of_z(c, z)
                 + dot(c.omega, c.e3) * dprime * dot(cross(c.e3, c.zhat), c.omega))
     return compare(lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c), printed, corrected,
                    detail="numerators (times 2 sqrt(d)/I3) against d/dt(omega3 d^{1/2}) 2 d^{1/2} along Kane's "
                           "motions (which is 0); d' = dd/dz")
 
 
-def _chk_deriverouth():
+def check_deriverouth():
     def printed(c):
         z = dot(c.zhat, c.e3)
         w3d = dot(c.omega_dot, c.e3)
@@ -299,6 +295,6 @@ def _chk_deriverouth():
                    detail="both members against omega_dot.e3 of Kane's motions")
 
 
-def _chk_e1():
+def check_e1():
     return compare(lambda c: c.e1, lambda c: (c.e3 * dot(c.zhat, c.e3) - c.zhat) / sp.sqrt(1 - dot(c.zhat, c.e3) ** 2),
                    detail="against the frame vector e1")

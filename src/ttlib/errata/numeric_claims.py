@@ -3,13 +3,7 @@ atlas discussion of Fig. 3 and the final remarks), decided with :mod:`ttlib.atla
 precision and with rolling simulations."""
 from __future__ import annotations
 
-import random
-from functools import lru_cache
-
-import sympy as sp
-
-from . import evaluation as X
-from .evaluation import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+from .evaluation import claim
 
 
 # --------------------------------------------------------------------------- the atlas (Fig. 3)
@@ -32,7 +26,7 @@ def _atlas_plane(top, n=7):
     return D.ravel(), lam.ravel()
 
 
-def _chk_atlas_surface_precessions():
+def check_atlas_surface_precessions():
     """Simulations started on the minimal surface (theta_dot = 0 at theta_min) keep theta constant."""
     import numpy as np
     from .. import atlas, separation
@@ -52,7 +46,7 @@ def _chk_atlas_surface_precessions():
                  f"minimal surface: {worst:.1e} rad (rolling simulations, DOP853 at 1e-13)")
 
 
-def _chk_atlas_lines_e_h():
+def check_atlas_lines_e_h():
     """Is every vertical rotation a point of the minimal surface?"""
     import numpy as np
     from .. import atlas
@@ -74,7 +68,7 @@ def _chk_atlas_lines_e_h():
                  f"(|omega3_c| = {', '.join(parts)} rad/s for the four tops); below it V(pi) > E_min")
 
 
-def _chk_atlas_above():
+def check_atlas_above():
     """Generic triples above the surface are nutations with waves, cusps or loops."""
     import numpy as np
     from .. import atlas
@@ -92,7 +86,7 @@ def _chk_atlas_above():
                  "D = r lambda above V(pole) (not generic) the axis passes through the vertical instead")
 
 
-def _chk_atlas_f_g():
+def check_atlas_f_g():
     """Above D = 0: spherical-pendulum type (phi_dot of one sign); above D = lambda = 0: planar."""
     import numpy as np
     from .. import atlas
@@ -110,7 +104,7 @@ def _chk_atlas_f_g():
                  "D = lambda = 0 gives the planar kind at every energy above mgR(1 - alpha)")
 
 
-def _chk_list_f_iii_loops():
+def check_list_f_iii_loops():
     """Which turning circle do the loops touch?"""
     import numpy as np
     from .. import atlas
@@ -129,7 +123,7 @@ def _chk_list_f_iii_loops():
                  "against the net precession per period, atlas.net_precession)")
 
 
-def _chk_final_stationary():
+def check_final_stationary():
     """Among the rolling precessions and vertical spins, the contact force is vertical only for the
     vertical spins and the tumbling motions (centre of mass at rest)."""
     import numpy as np

@@ -3,39 +3,38 @@ Lagrange top), one per record of :mod:`ttlib.errata`, by exact (sympy) arithmeti
 from __future__ import annotations
 
 import random
-from functools import lru_cache
 
 import sympy as sp
 
 from . import evaluation as X
-from .evaluation import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+from .evaluation import Ctx, Evidence, claim, compare, contexts, energy_at
 from .states import (  # noqa: F401
-    _D, _dfun, _g_ref, _g_sepeq, _lam, _lt_compare, _lt_integrals, _lt_symbols, _states_both0, _states_D0, _states_lambda0, _V_ref, _V_sepeq,
+    routh_D, d_of_z, g_ref, g_sepeq, jellett_lam, lt_compare, lt_integrals, lt_symbols, states_both0, states_D0, states_lambda0, V_ref, V_sepeq,
 )
 
 
 # --- section 4 ----------------------------------------------------------------------------
 
-def _chk_phidot():
-    return compare(lambda c: c.phd, lambda c: (_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
+def check_phidot():
+    return compare(lambda c: c.phd, lambda c: (jellett_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
                    detail="phi_dot from Jellett's integral against the state's phi_dot")
 
 
-def _chk_separation():
-    return compare(lambda c: c.E, lambda c: _g_sepeq(c, c.z) * c.thd**2 + _V_sepeq(c, c.z, _D(c), _lam(c)),
+def check_separation():
+    return compare(lambda c: c.E, lambda c: g_sepeq(c, c.z) * c.thd**2 + V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="g theta_dot^2 + V(z, D, lambda) (printed g, V) against Kane's energy")
 
 
-def _chk_sepeq_g():
-    return compare(_g_ref, lambda c: _g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
+def check_sepeq_g():
+    return compare(g_ref, lambda c: g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
 
 
-def _chk_sepeq_V():
-    return compare(_V_ref, lambda c: _V_sepeq(c, c.z, _D(c), _lam(c)),
+def check_sepeq_V():
+    return compare(V_ref, lambda c: V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="against Kane's energy at theta_dot = 0, with D and lambda of the state")
 
 
-def _chk_d_g_positive():
+def check_d_g_positive():
     rng = random.Random(7)
     zz = sp.Symbol("z")
     worst = []
@@ -58,14 +57,14 @@ def _kpm(c, sgn):
     return sp.sqrt(c.gamma + c.beta * (1 + sgn * c.alpha) ** 2)
 
 
-def _chk_pole_ratio():
+def check_pole_ratio():
     ok, n = True, 0
     for c in contexts():
         lam = sp.Rational(3, 7)
         for sgn, z in ((+1, -1), (-1, 1)):
             D = -lam / (c.alpha + sgn) * _kpm(c, sgn)
-            M = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D
-            M2 = lam * sp.sqrt(_dfun(c, z)) + (c.alpha - z) * D * sp.Rational(11, 10)
+            M = lam * sp.sqrt(d_of_z(c, z)) + (c.alpha - z) * D
+            M2 = lam * sp.sqrt(d_of_z(c, z)) + (c.alpha - z) * D * sp.Rational(11, 10)
             ok &= sp.simplify(M) == 0 and sp.simplify(M2) != 0
             n += 1
     return claim(ok, None, n, "the numerator lambda sqrt(d) + (alpha - z) D of the only singular term vanishes at "
@@ -73,7 +72,7 @@ def _chk_pole_ratio():
 
 
 def _V_line_printed(c, sgn, z, lam):
-    d = _dfun(c, z)
+    d = d_of_z(c, z)
     kg = sp.sqrt(c.gamma + c.beta * (c.gamma + sgn) ** 2)
     k = _kpm(c, sgn)
     ap = c.alpha + sgn
@@ -84,7 +83,7 @@ def _V_line_printed(c, sgn, z, lam):
 
 
 def _V_line_corrected(c, sgn, z, lam):
-    d = _dfun(c, z)
+    d = d_of_z(c, z)
     k = _kpm(c, sgn)
     ap = c.alpha + sgn
     N = sp.sqrt(d) * ap - (c.alpha - z) * k
@@ -96,7 +95,7 @@ def _V_line_corrected(c, sgn, z, lam):
 
 def _V_line_gamma_only(c, sgn, z, lam):
     """Printed form with only (gamma ± 1) -> (alpha ± 1): still wrong."""
-    d = _dfun(c, z)
+    d = d_of_z(c, z)
     k = _kpm(c, sgn)
     ap = c.alpha + sgn
     return c.m * c.g * c.R * (1 - c.alpha * z) + lam**2 / (2 * c.I3 * d * ap**2) * (
@@ -118,7 +117,7 @@ def _line_cases():
     return out
 
 
-def _chk_V_lines():
+def check_V_lines():
     cases = _line_cases()
 
     def worst(f):
@@ -131,7 +130,7 @@ def _chk_V_lines():
 
 # --- Lagrange top -----------------------------------------------------------------------
 
-def _chk_lt_integrals():
+def check_lt_integrals():
     def printed(S):
         th, thd, phd, psd, I1, I3, mgl = (S[k] for k in ("th", "thd", "phd", "psd", "I1", "I3", "mgl"))
         w3 = psd + phd * sp.cos(th)
@@ -141,46 +140,46 @@ def _chk_lt_integrals():
                 + mgl * sp.cos(th))
 
     def ref(S):
-        L3, Lz, E = _lt_integrals(S)
+        L3, Lz, E = lt_integrals(S)
         return (L3, Lz, Lz, E)
-    return _lt_compare(ref, printed, detail="L3 = dL/dpsi_dot, Lz = dL/dphi_dot (cyclic angles), "
+    return lt_compare(ref, printed, detail="L3 = dL/dpsi_dot, Lz = dL/dphi_dot (cyclic angles), "
                                             "E = sum qdot dL/dqdot - L")
 
 
-def _chk_lt_VLT():
+def check_lt_VLT():
     def ref(S):
-        L3, Lz, E = _lt_integrals(S)
+        L3, Lz, E = lt_integrals(S)
         return (2 / S["I1"] * (E - L3**2 / (2 * S["I3"])) - S["thd"] ** 2,)
 
     def printed(S):
-        L3, Lz, _ = _lt_integrals(S)
+        L3, Lz, _ = lt_integrals(S)
         th = S["th"]
         return ((Lz - L3 * sp.cos(th)) ** 2 / (S["I1"] ** 2 * sp.sin(th) ** 2) + 2 * S["mgl"] / S["I1"] * sp.cos(th),)
-    return _lt_compare(ref, printed, detail="V_LT against (2/I1)(E - L3^2/(2 I3)) - theta_dot^2, "
+    return lt_compare(ref, printed, detail="V_LT against (2/I1)(E - L3^2/(2 I3)) - theta_dot^2, "
                                             "i.e. theta_dot^2 + V_LT is constant")
 
 
-def _chk_lt_a():
+def check_lt_a():
     def ref(S):
-        L3, Lz, _ = _lt_integrals(S)
+        L3, Lz, _ = lt_integrals(S)
         return (Lz, Lz)
 
     def pm(S):
         return sp.cos(S["th"])        # +1 at theta = 0, -1 at theta = pi
 
     def printed(S):
-        L3, _, _ = _lt_integrals(S)
+        L3, _, _ = lt_integrals(S)
         return (pm(S) * L3, S["I3"] * (S["psd"] + pm(S) * S["phd"]))
 
     def corrected(S):
-        L3, _, _ = _lt_integrals(S)
+        L3, _, _ = lt_integrals(S)
         return (pm(S) * L3, pm(S) * S["I3"] * (S["psd"] + pm(S) * S["phd"]))
-    return _lt_compare(ref, printed, corrected, poles=True,
+    return lt_compare(ref, printed, corrected, poles=True,
                        detail="Lz at theta = 0 (upper sign) and theta = pi (lower sign) against ±L3 and "
                               "I3(psi_dot ± phi_dot)")
 
 
-def _chk_lt_b():
+def check_lt_b():
     def ref(S):
         return (0,)
 
@@ -188,38 +187,38 @@ def _chk_lt_b():
         th = S["th"]
         L3, Lz = 0, 0
         return ((Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2),)
-    ev = _lt_compare(ref, printed, detail="phi_dot = (Lz - L3 cos theta)/(I1 sin^2 theta) = 0 when L3 = Lz = 0, "
+    ev = lt_compare(ref, printed, detail="phi_dot = (Lz - L3 cos theta)/(I1 sin^2 theta) = 0 when L3 = Lz = 0, "
                                           "so the axis moves in a fixed vertical plane")
     return ev
 
 
-def _chk_lt_c():
+def check_lt_c():
     def ref(S):
-        _, Lz, E = _lt_integrals(S)
+        _, Lz, E = lt_integrals(S)
         return (E.subs({S["thd"]: 0, S["psd"]: -S["phd"] * sp.cos(S["th"])}),)
 
     def printed(S):
         Lz = S["I1"] * S["phd"] * sp.sin(S["th"]) ** 2
         return (Lz**2 / (2 * S["I1"] * sp.sin(S["th"]) ** 2) + S["mgl"] * sp.cos(S["th"]),)
-    return _lt_compare(ref, printed, detail="E at a turning point (theta_dot = 0) with omega3 = 0")
+    return lt_compare(ref, printed, detail="E at a turning point (theta_dot = 0) with omega3 = 0")
 
 
-def _chk_lt_e():
+def check_lt_e():
     def ref(S):
-        L3, Lz, E = _lt_integrals(S)
+        L3, Lz, E = lt_integrals(S)
         return (E.subs(S["thd"], 0), S["phd"])
 
     def printed(S):
-        L3, Lz, _ = _lt_integrals(S)
+        L3, Lz, _ = lt_integrals(S)
         th = S["th"]
         return ((Lz - L3 * sp.cos(th)) ** 2 / (2 * S["I1"] * sp.sin(th) ** 2) + L3**2 / (2 * S["I3"])
                 + S["mgl"] * sp.cos(th), (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2))
-    return _lt_compare(ref, printed, detail="E at theta_dot = 0 and phi_dot against the integrals")
+    return lt_compare(ref, printed, detail="E at theta_dot = 0 and phi_dot against the integrals")
 
 
-def _chk_lt_kinds():
-    S = _lt_symbols()
-    L3, Lz, _ = _lt_integrals(S)
+def check_lt_kinds():
+    S = lt_symbols()
+    L3, Lz, _ = lt_integrals(S)
     th = S["th"]
     phidot = (Lz - L3 * sp.cos(th)) / (S["I1"] * sp.sin(th) ** 2)
     ident = sp.simplify(phidot * S["I1"] * sp.sin(th) ** 2 / L3 - (Lz / L3 - sp.cos(th))) == 0
@@ -235,16 +234,16 @@ def _pole_contexts(theta):
         new = object.__new__(Ctx)
         new.__dict__.update(c.__dict__)
         new.c, new.s, new.z = sp.cos(theta), sp.sin(theta), sp.cos(theta)
-        new.d = _dfun(c, new.z)
+        new.d = d_of_z(c, new.z)
         out.append(new)
     return tuple(out)
 
 
-def _chk_list_a():
+def check_list_a():
     res = []
     for th, sgn in ((sp.S.Zero, -1), (sp.pi, +1)):
         states = _pole_contexts(th)
-        res.append(compare(lambda c: _D(c) / _lam(c),
+        res.append(compare(lambda c: routh_D(c) / jellett_lam(c),
                            lambda c, sgn=sgn: -1 / (c.alpha + sgn) * _kpm(c, sgn), states=states))
     rp = max(e.printed_residual for e in res)
     return Evidence(rp <= X.TOL, None, rp, None, sum(e.n for e in res),
@@ -252,42 +251,42 @@ def _chk_list_a():
                     "and theta = pi (lower sign)")
 
 
-def _chk_list_b_g():
-    return compare(_g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
+def check_list_b_g():
+    return compare(g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
                    lambda c: (c.I1 + c.m * c.R**2 * ((c.alpha - c.c) ** 2 + 1 - c.c**2)) / 2,
-                   states=_states_both0(), detail="against the theta_dot^2 coefficient of Kane's energy")
+                   states=states_both0(), detail="against the theta_dot^2 coefficient of Kane's energy")
 
 
-def _chk_list_b_V():
-    return compare(_V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=_states_both0(),
+def check_list_b_V():
+    return compare(V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=states_both0(),
                    detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
 
 
-def _chk_list_b_motions():
-    return compare(lambda c: _lam(c), lambda c: c.I1 * c.phd * c.s**2, states=_states_D0(),
+def check_list_b_motions():
+    return compare(lambda c: jellett_lam(c), lambda c: c.I1 * c.phd * c.s**2, states=states_D0(),
                    detail="with D = 0 (omega3 = 0, as d > 0) Jellett's integral is I1 phi_dot sin^2(theta): "
                           "lambda = 0 forces phi_dot = 0 or sin(theta) = 0")
 
 
-def _chk_list_d_phidot():
-    return compare(lambda c: c.phd, lambda c: _lam(c) / (c.I1 * c.s**2), states=_states_D0(),
+def check_list_d_phidot():
+    return compare(lambda c: c.phd, lambda c: jellett_lam(c) / (c.I1 * c.s**2), states=states_D0(),
                    detail="phi_dot of states with omega3 = 0 against lambda/(I1 sin^2 theta)")
 
 
 def _V_c(c, z, D, power):
-    d = _dfun(c, z)
+    d = d_of_z(c, z)
     return D**2 / (2 * c.I3 * d) * (
         c.beta * (1 - z**2) + 1
         + (c.alpha - z) ** 2 / (c.gamma**2 * (1 - z**2) ** power) * (c.beta * (c.alpha - z) ** 2 + c.gamma)
         + 2 * c.beta * (c.alpha - z) ** 2 / c.gamma) + c.m * c.g * c.R * (1 - c.alpha * z)
 
 
-def _chk_list_c_V():
-    return compare(_V_ref, lambda c: _V_c(c, c.z, _D(c), 2), lambda c: _V_c(c, c.z, _D(c), 1),
-                   states=_states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
+def check_list_c_V():
+    return compare(V_ref, lambda c: _V_c(c, c.z, routh_D(c), 2), lambda c: _V_c(c, c.z, routh_D(c), 1),
+                   states=states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
 
 
-def _chk_list_c_pole():
+def check_list_c_pole():
     zz = sp.Symbol("z")
     ok, n = True, 0
     for c in contexts():
@@ -316,7 +315,7 @@ def _zs():
     return [sp.Rational(k, 7) for k in range(-6, 7)]
 
 
-def _chk_list_c_d2V():
+def check_list_c_d2V():
     states = contexts()
     cases = []
     for c in states:
@@ -333,7 +332,7 @@ def _chk_list_c_d2V():
                     "against d^2/dz^2 of the (checked) V(z, D, 0), exact at rational z")
 
 
-def _chk_list_c_p_alpha():
+def check_list_c_p_alpha():
     rng = random.Random(3)
     als = [sp.Rational(rng.randint(1, 999), 1000) for _ in range(20)]
     rp = max(X.residual(-(a**2 - 1) / (2 * a), _p(a, a)) for a in als)
@@ -343,7 +342,7 @@ def _chk_list_c_p_alpha():
                     "contradicting the printed '< 0'")
 
 
-def _chk_list_c_p_claims():
+def check_list_c_p_claims():
     rng = random.Random(5)
     al = sp.Symbol("alpha", positive=True)
     ok = sp.simplify(sp.diff(_p(al), _z) - 3 * (_z**2 - (1 + al**2) / al * _z + 1)) == 0
@@ -364,8 +363,8 @@ def _chk_list_c_p_claims():
                  "in [-1, 1] (Sturm count), and d^2V/dz^2 > 0 at 13 points in (-1, 1)")
 
 
-def _chk_list_d_D():
-    return compare(lambda c: _D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
+def check_list_d_D():
+    return compare(lambda c: routh_D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
                    detail="squares against Routh's D = I3 omega3 sqrt(d) (harmless: both vanish iff omega3 = 0)")
 
 
@@ -374,13 +373,13 @@ def _V_d(c, z, lam, printed):
     return lam**2 / den * (c.m * c.R**2 * (c.alpha - z) ** 2 + c.I1) + c.m * c.g * c.R * (1 - c.alpha * z)
 
 
-def _chk_list_d_V():
-    return compare(_V_ref, lambda c: _V_d(c, c.z, _lam(c), True), lambda c: _V_d(c, c.z, _lam(c), False),
-                   states=_states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
+def check_list_d_V():
+    return compare(V_ref, lambda c: _V_d(c, c.z, jellett_lam(c), True), lambda c: _V_d(c, c.z, jellett_lam(c), False),
+                   states=states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
                                                "(50 digits: the printed form contains theta = arccos z)")
 
 
-def _chk_list_d_d2V():
+def check_list_d_d2V():
     cases = []
     for c in contexts():
         d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
@@ -392,7 +391,7 @@ def _chk_list_d_d2V():
                     "against d^2/dz^2 of the (corrected, checked) V(z, 0, lambda) with lambda = 1, exact")
 
 
-def _chk_list_d_q_claims():
+def check_list_d_q_claims():
     rng = random.Random(11)
     ok, n = True, 0
     for _ in range(25):
@@ -410,33 +409,33 @@ def _chk_list_d_q_claims():
                  "(alpha, gamma/beta); d^2V/dz^2 > 0 at 13 points of (-1, 1)")
 
 
-def _chk_list_f_phidot():
+def check_list_f_phidot():
     return compare(lambda c: c.phd,
-                   lambda c: _D(c) / (c.I1 * c.s**2) * (_lam(c) / _D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
+                   lambda c: routh_D(c) / (c.I1 * c.s**2) * (jellett_lam(c) / routh_D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
                    detail="against the state's phi_dot, with D and lambda of the state")
 
 
 def _h_cases():
     out = []
     for c in contexts():
-        h = (c.alpha - _z) / sp.sqrt(_dfun(c, _z))
+        h = (c.alpha - _z) / sp.sqrt(d_of_z(c, _z))
         dh = sp.diff(h, _z)
         for z0 in _zs()[::2]:
             out.append((c, z0, dh.subs(_z, z0)))
     return out
 
 
-def _chk_list_f_hprime():
+def check_list_f_hprime():
     cases = _h_cases()
 
     def f(sign):
-        return max(X.residual(sign * c.gamma * (1 + c.beta - c.beta * c.alpha * z0) / _dfun(c, z0) ** sp.Rational(3, 2),
+        return max(X.residual(sign * c.gamma * (1 + c.beta - c.beta * c.alpha * z0) / d_of_z(c, z0) ** sp.Rational(3, 2),
                               ref) for c, z0, ref in cases)
     rp, rc = f(1), f(-1)
     return Evidence(rp <= X.TOL, rc <= X.TOL, rp, rc, len(cases), "against sympy's derivative of (alpha - z)/sqrt(d(z))")
 
 
-def _chk_list_f_hzero():
+def check_list_f_hzero():
     ok = True
     for c in contexts():
         root = sp.solve(1 + c.beta - c.beta * c.alpha * _z, _z)[0]
@@ -444,14 +443,14 @@ def _chk_list_f_hzero():
     return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1")
 
 
-def _chk_list_f_cusps():
+def check_list_f_cusps():
     """At a latitude with phi_dot = 0 = theta_dot (lambda = -h(z_c) D), is V increasing in theta?"""
     signs = []
     for c in contexts():
         for zc in (c.z, -c.z / 2 + sp.Rational(1, 5)):
-            D = _D(c)
-            lam = -(c.alpha - zc) / sp.sqrt(_dfun(c, zc)) * D
-            dVdz = sp.diff(_V_sepeq(c, _z, D, lam), _z).subs(_z, zc)
+            D = routh_D(c)
+            lam = -(c.alpha - zc) / sp.sqrt(d_of_z(c, zc)) * D
+            dVdz = sp.diff(V_sepeq(c, _z, D, lam), _z).subs(_z, zc)
             signs.append(sp.sign(sp.N(dVdz, 50)))
     # dV/dtheta = -sin(theta) dV/dz > 0: the motion lies at theta <= theta_c, so theta_c = theta_2
     at_theta1 = sum(bool(s > 0) for s in signs)
@@ -462,11 +461,11 @@ def _chk_list_f_cusps():
                  "the cusps lie on theta_2")
 
 
-def _chk_list_f_iii():
+def check_list_f_iii():
     ok_sym = True
     for c in contexts():
-        D, lam = _D(c), _lam(c)
-        ok_sym &= X.residual(_V_sepeq(c, c.z, -D, -lam), _V_sepeq(c, c.z, D, lam)) <= X.TOL
+        D, lam = routh_D(c), jellett_lam(c)
+        ok_sym &= X.residual(V_sepeq(c, c.z, -D, -lam), V_sepeq(c, c.z, D, lam)) <= X.TOL
     # corrected claim: h decreasing on (-1, 1), so lambda/D + h(cos theta) increases with theta
     ok_mono = all(ref < 0 for _, _, ref in _h_cases())
     return claim(False if ok_sym else True, ok_mono and ok_sym, len(contexts()),

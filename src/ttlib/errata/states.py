@@ -8,31 +8,31 @@ from functools import lru_cache
 import sympy as sp
 
 from . import evaluation as X
-from .evaluation import Ctx, Evidence, claim, compare, contexts, cross, dot, energy_at
+from .evaluation import Ctx, Evidence, contexts, cross, dot, energy_at
 
 
 # =========================================================================== helpers
-def _oxa_dot(c: Ctx) -> sp.Matrix:
+def oxa_dot(c: Ctx) -> sp.Matrix:
     r""":math:`\frac{d}{dt}(\omega\times a)`."""
     return cross(c.omega_dot, c.a) + cross(c.omega, c.a_dot)
 
 
-def _lam(c: Ctx) -> sp.Expr:
+def jellett_lam(c: Ctx) -> sp.Expr:
     """Jellett's integral, coordinate form (conserved: see record sec3-jellett)."""
     return c.I1 * c.phd * c.s**2 - (c.alpha - c.c) * c.I3 * c.w3
 
 
-def _D(c: Ctx) -> sp.Expr:
+def routh_D(c: Ctx) -> sp.Expr:
     return c.I3 * c.w3 * sp.sqrt(c.d)
 
 
-def _dfun(c: Ctx, z):
+def d_of_z(c: Ctx, z):
     return c.gamma + c.beta * (c.alpha - z) ** 2 + c.beta * c.gamma * (1 - z**2)
 
 
-def _V_sepeq(c: Ctx, z, D, lam):
+def V_sepeq(c: Ctx, z, D, lam):
     """The paper's V(z, D, lambda), equation (sepeq), as printed."""
-    d = _dfun(c, z)
+    d = d_of_z(c, z)
     M = lam * sp.sqrt(d) + (c.alpha - z) * D
     b, gm = c.beta, c.gamma
     return c.m * c.g * c.R * (1 - c.alpha * z) + 1 / (2 * c.I3 * d) * (
@@ -40,18 +40,18 @@ def _V_sepeq(c: Ctx, z, D, lam):
         + D**2 * (b * (1 - z**2) + 1) + 2 * D * b * (c.alpha - z) * M / gm)
 
 
-def _g_sepeq(c: Ctx, z):
+def g_sepeq(c: Ctx, z):
     return sp.Rational(1, 2) * c.I3 * (c.beta * ((c.alpha - z) ** 2 + 1 - z**2) + c.gamma)
 
 
-def _V_ref(c: Ctx) -> sp.Expr:
+def V_ref(c: Ctx) -> sp.Expr:
     """V at the state: Kane's energy with theta_dot = 0."""
     return energy_at(c.params, c.theta, 0, c.phd, c.w3)
 
 
-def _g_ref(c: Ctx) -> sp.Expr:
+def g_ref(c: Ctx) -> sp.Expr:
     """g at the state: coefficient of theta_dot^2 in Kane's energy."""
-    return energy_at(c.params, c.theta, 1, c.phd, c.w3) - _V_ref(c)
+    return energy_at(c.params, c.theta, 1, c.phd, c.w3) - V_ref(c)
 
 
 def _with_rates(c: Ctx, phd, w3) -> Ctx:
@@ -62,17 +62,17 @@ def _with_rates(c: Ctx, phd, w3) -> Ctx:
     return new
 
 
-def _states_lambda0() -> tuple[Ctx, ...]:
+def states_lambda0() -> tuple[Ctx, ...]:
     """States with lambda = 0 (phi_dot from Jellett's integral)."""
     return tuple(_with_rates(c, (c.alpha - c.c) * c.I3 * c.w3 / (c.I1 * c.s**2), c.w3) for c in contexts())
 
 
-def _states_D0() -> tuple[Ctx, ...]:
+def states_D0() -> tuple[Ctx, ...]:
     """States with D = 0 (omega_3 = 0)."""
     return tuple(_with_rates(c, c.phd, 0) for c in contexts())
 
 
-def _states_both0() -> tuple[Ctx, ...]:
+def states_both0() -> tuple[Ctx, ...]:
     return tuple(_with_rates(c, 0, 0) for c in contexts())
 
 
@@ -96,7 +96,7 @@ def _sliding_data() -> tuple[dict, ...]:
     return tuple(out)
 
 
-def _compare_sliding(printed, corrected=None, detail=""):
+def compare_sliding(printed, corrected=None, detail=""):
     data = _sliding_data()
     rp = max(X.residual(printed(s), s["Edot"]) for s in data)
     rc = None if corrected is None else max(X.residual(corrected(s), s["Edot"]) for s in data)
@@ -105,7 +105,7 @@ def _compare_sliding(printed, corrected=None, detail=""):
 
 # --------------------------------------------------------------------------- Lagrange top
 @lru_cache(maxsize=None)
-def _lt_symbols():
+def lt_symbols():
     th, thd, phd, psd = sp.symbols("theta theta_dot phi_dot psi_dot", real=True)
     I1, I3, mgl = sp.symbols("I_1 I_3 mgl", positive=True)
     Lag = (sp.Rational(1, 2) * I1 * (thd**2 + phd**2 * sp.sin(th) ** 2)
@@ -116,7 +116,7 @@ def _lt_symbols():
 @lru_cache(maxsize=None)
 def _lt_states(n: int = 6, poles: bool = False) -> tuple[dict, ...]:
     rng = random.Random(1976 + poles)
-    S = _lt_symbols()
+    S = lt_symbols()
     out = []
     for i in range(n):
         q = lambda lo, hi: sp.Rational(rng.randint(lo, hi), 100)  # noqa: E731
@@ -132,9 +132,9 @@ def _lt_states(n: int = 6, poles: bool = False) -> tuple[dict, ...]:
     return tuple(out)
 
 
-def _lt_compare(reference, printed, corrected=None, poles=False, detail=""):
+def lt_compare(reference, printed, corrected=None, poles=False, detail=""):
     states = _lt_states(poles=poles)
-    S = _lt_symbols()
+    S = lt_symbols()
 
     def ev(f, v):
         return [sp.sympify(e).xreplace(v) for e in f(S)]
@@ -143,7 +143,7 @@ def _lt_compare(reference, printed, corrected=None, poles=False, detail=""):
     return Evidence(rp <= X.TOL, None if rc is None else rc <= X.TOL, rp, rc, len(states), detail)
 
 
-def _lt_integrals(S):
+def lt_integrals(S):
     """L3 = dL/dpsi_dot, Lz = dL/dphi_dot, E = sum qdot dL/dqdot - L (Noether / Legendre)."""
     Lag = S["Lag"]
     L3 = sp.diff(Lag, S["psd"])
