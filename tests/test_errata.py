@@ -13,6 +13,7 @@ import sympy as sp
 
 from ttlib import errata as E
 from ttlib.errata import evaluation as X
+from ttlib.presentation import errata_table
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 REQUIRED = ("id", "section", "label", "locator", "description", "printed", "verdict", "method")
@@ -115,8 +116,8 @@ def test_residual_shapes():
     assert abs(X.residual(sp.sqrt(2), 1) - (2**0.5 - 1)) < 1e-15
 
 
-def test_markdown_table():
-    table = E.markdown_table()
+def test_errata_table():
+    table = errata_table()
     lines = table.splitlines()
     assert len(lines) == 2 + len(E.ERRATA)
     for r in E.ERRATA:

@@ -24,9 +24,9 @@ Verdicts: ``"correct"``, ``"wrong"`` (a corrected form is given and agrees),
 """
 from .records import (  # noqa: F401 - the public API of ttlib.errata
     ERRATA, PAPER_EQUATION_LABELS, PAPER_TEX, VERDICTS, Erratum, by_id, check_all, errata_only,
-    markdown_table, paper_equation_labels,
+    paper_equation_labels,
 )
 from .evaluation import Evidence  # noqa: F401
 
 __all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
-           "markdown_table", "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels", "Evidence"]
+           "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels", "Evidence"]

@@ -99,7 +99,7 @@ from .numeric_claims import (  # noqa: F401 - the checks of the records
 )
 
 __all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
-           "markdown_table", "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels"]
+           "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels"]
 
 VERDICTS = ("correct", "wrong", "claim holds", "claim fails")
 
@@ -514,27 +514,3 @@ def paper_equation_labels(path: Path | str | None = None) -> set[str]:
     for m in re.finditer(r"\\begin\{" + envs + r"\}(.*?)\\end\{\1\*?\}", text, re.S):
         out |= set(re.findall(r"\\label\{([^}]*)\}", m.group(0)))
     return out
-
-
-def markdown_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> str:
-    """A Markdown table of the records: place, formula, verdict, correction.
-
-    Parameters
-    ----------
-    records : tuple of Erratum
-    link : bool
-        Link each erratum's verdict to its appendix section ``errata-<id>``
-        (MyST ``{ref}`` role).
-    """
-    rows = ["| id | section | place | formula | verdict | corrected |", "|---|---|---|---|---|---|"]
-    for r in records:
-        sec = r.section.split(" ")[0]
-        verdict = r.verdict
-        if link and r.is_erratum:
-            verdict = f"**{r.verdict}** ({{ref}}`evidence <errata-{r.id}>`)"
-        corr = f"${r.corrected}$" if r.corrected else ""
-        printed = f"${r.printed}$".replace("|", r"\vert ")
-        corr = corr.replace("|", r"\vert ")
-        rows.append(f"| `{r.id}` | {sec} | {r.label}: {r.locator} | {printed} | {verdict} | {corr} |"
-                    .replace("\n", " "))
-    return "\n".join(rows)
