@@ -102,7 +102,20 @@ GRIDS: dict[str, NDArray] = {"separation": THETA_GRID, "atlas": ATLAS_GRID}
 
 
 def g_core(top: "TippeTop", z):
-    r""":math:`g(z)` of :func:`g_coeff` without validation, in the floating type of ``z`` (also ``numpy.longdouble``)."""
+    r""":math:`g(z)` of :func:`g_coeff` without validation, in the floating type of ``z`` (also ``numpy.longdouble``).
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta`, not checked.
+
+    Returns
+    -------
+    ndarray
+        :math:`g(z)` [kg m²], the shape of ``z``.
+    """
     return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
 
 
@@ -111,6 +124,30 @@ def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
 
     :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
     (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta` in [-1, 1], any shape.
+
+    Returns
+    -------
+    ndarray
+        g [kg m²], the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> g1 = float(g_coeff(top, 1.0))          # at the pole: (I1 + mR^2 (alpha - 1)^2) / 2
+    >>> bool(abs(g1 - 0.5 * (top.I1 + top.m * top.R**2 * (top.alpha - 1) ** 2)) < 1e-18)
+    True
     """
     z = check_z(z)
     return g_core(top, z)
@@ -118,19 +155,39 @@ def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
 def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
 
+    :math:`V = mgR(1-\alpha z) + \tfrac12[k_1N^2 + k_2DN + k_3D^2]` with
+    :math:`N = \lambda + (\alpha - z)D/\sqrt{d(z)}` and the :math:`k_i` of :func:`V_coefficients`.
+
     Parameters
     ----------
+        top : TippeTop
+            The top's parameters.
     z : array_like
         :math:`\cos\theta`, in [-1, 1].
-    D, lam : array_like
-        Routh's and Jellett's integrals [kg m²/s].
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
     ndarray
-        ``+inf`` at ``z = ±1`` unless ``D/lam`` is the vertical-rotation ratio
-        of that pole (to relative tolerance ``RATIO_TOL``), where the finite
-        limit is returned.
+        V [J], the broadcast shape.  ``+inf`` at ``z = ±1`` unless ``D/lam`` is the
+        vertical-rotation ratio of that pole (to relative tolerance ``RATIO_TOL``),
+        where the finite limit :math:`mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))` is returned.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> float(V(top, 1.0, 1e-4, 0.0))                  # off the vertical-rotation line
+    inf
+    >>> r = vertical_ratio(top, 1)
+    >>> E = float(V(top, 1.0, r * 1e-4, 1e-4))           # on it: gravity + spin energy
+    >>> bool(abs(E - (top.mgR * (1 - top.alpha) + (r * 1e-4) ** 2 / (2 * top.I3 * routh_d(top, 1.0)))) < 1e-15)
+    True
     """
     z = check_z(z)
     D = check_finite("D", D)
@@ -141,9 +198,25 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
 
 
 def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
-    """V without validation, from z and s2 = 1 - z² (given separately: near the poles
-    sin²θ is accurate where 1 - cos²θ is not), in the floating type of ``z``
-    (also ``numpy.longdouble``)."""
+    r"""V without validation, from z and :math:`s^2 = 1 - z^2`, in the floating type of ``z`` (also ``numpy.longdouble``).
+
+    ``s2`` is given separately because near the poles :math:`\sin^2\theta` is accurate
+    where :math:`1 - \cos^2\theta` is not.  At ``s2 == 0`` the pole limit of :func:`V`.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z, s2 : ndarray
+        :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
+    D, lam : ndarray
+        Routh's and Jellett's integrals [kg m²/s], the shape of ``z``.
+
+    Returns
+    -------
+    ndarray
+        V [J], the shape of ``z``.
+    """
     one = np.ones_like(z)
     al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
     beta, gamma = top.beta * one, top.gamma * one
@@ -162,7 +235,34 @@ def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -
 
 
 def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ [rad]; θ = 0, π map exactly to z = ±1."""
+    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ, vectorised; θ = 0, π map exactly to z = ±1.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    theta : array_like
+        Inclination [rad] in [0, π].
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        V [J], the broadcast shape (see :func:`V` at the poles).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or θ is outside [0, π].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> bool(np.isclose(V_theta(top, 1.0, 1e-4, 2e-4), V(top, np.cos(1.0), 1e-4, 2e-4), rtol=1e-14))
+    True
+    """
     theta = check_finite("theta", theta)
     if np.any((theta < 0) | (theta > np.pi)):
         raise ValueError("theta must lie in [0, pi]")
@@ -178,6 +278,29 @@ def vertical_ratio(top: "TippeTop", pole: int) -> float:
 
     :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
     rotation at θ = 0 has λ = 0 and the ratio is infinite.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+
+    Returns
+    -------
+    float
+        D/λ (dimensionless), ``inf`` for θ = 0 when α = 1.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or −1.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top            # alpha = 0.3
+    >>> round(vertical_ratio(top, 1), 6), round(float(-routh_d(top, 1.0) ** 0.5 / (top.alpha - 1)), 6)
+    (2.101991, 2.101991)
     """
     pole = check_pole(pole)
     denom = top.alpha - pole
@@ -195,10 +318,30 @@ def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDA
     :math:`U = mgR(1-\alpha z)`, :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`,
     :math:`c = (k_1q^2 + k_2q + k_3)/2`.  Only for :math:`|z| < 1`.
 
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta` in (-1, 1), any shape.
+
     Returns
     -------
     U, a, b, c : ndarray
-        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)]
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)], the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1` (a is infinite at the poles).
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> U, a, b, c = V_coefficients(top, 0.2)
+    >>> D, lam = 1e-4, 3e-4
+    >>> bool(abs(U + a * lam**2 + b * lam * D + c * D**2 - V(top, 0.2, D, lam)) < 1e-15)
+    True
     """
     z = check_z(z)
     if np.any(np.abs(z) == 1.0):
@@ -329,13 +472,53 @@ def V_on_grid(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> NDArray:
 
 
 def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    """V(cos θ, D, λ) for complex θ (the N form of :func:`n_form`, analytically continued), for complex-step derivatives."""
+    r"""V(cos θ, D, λ) for complex θ (the N form of :func:`n_form`, analytically continued), for complex-step derivatives.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    theta : array_like (complex)
+        Inclination [rad], real part in (0, π); not checked.
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray (complex)
+        V [J], the broadcast shape.
+    """
     theta = np.asarray(theta, dtype=complex)
     return V_from_n_form(n_form(top, np.cos(theta), np.sin(theta) ** 2), D, lam)
 
 
 def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step, :math:`\mathrm{Im}\,V(\theta + ih)/h` (exact to rounding; 0 < θ < π)."""
+    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step.
+
+    :math:`\mathrm{Im}\,V(\theta + ih)/h` with :math:`h = 10^{-30}`: exact to rounding, for 0 < θ < π.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    theta : array_like
+        Inclination [rad] in (0, π); not checked.
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        dV/dθ [J/rad], the broadcast shape.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> D, lam, h = 1e-4, 2e-4, 1e-5
+    >>> fd = (V_theta(top, 1.0 + h, D, lam) - V_theta(top, 1.0 - h, D, lam)) / (2 * h)
+    >>> bool(abs(dV_dtheta(top, 1.0, D, lam) - fd) < 1e-9 * abs(fd))
+    True
+    """
     h = 1e-30
     theta = np.asarray(theta, dtype=float)
     return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
@@ -347,13 +530,58 @@ def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
     Strictly decreasing on [−1, 1]:
     :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
     without the minus sign).
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta` in [-1, 1].
+
+    Returns
+    -------
+    ndarray
+        h, the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> round(float(h_ratio(top, 1.0)), 6), round(float(h_ratio(top, -1.0)), 6)
+    (-0.475739, 0.572016)
+    >>> round(float(h_ratio(top, 1.0) * vertical_ratio(top, 1)), 12)   # N(1) = 0 on the line D = r lambda
+    -1.0
     """
     z = check_z(z)
     return (top.alpha - z) / np.sqrt(routh_d(top, z))
 
 
 def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
-    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised)."""
+    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised).
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta` in (-1, 1).
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        dV/dz [J], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1`.
+    """
     z = check_z(z)
     if np.any(np.abs(z) == 1.0):
         raise ValueError("dV_dz is defined for |z| < 1 only")
@@ -367,6 +595,35 @@ def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDAr
 
     Central differences of the exact (complex-step) :func:`dV_dz` with one
     Richardson step (relative error ~1e-9 away from the poles).
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    z : array_like
+        :math:`\cos\theta` in (-1, 1).
+        D, lam : array_like
+            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        d²V/dz² [J], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> U, a, b, c = V_coefficients(top, 0.3)
+    >>> # at D = 0, V = U + a lam^2 with U linear in z: d2V/dz2 = lam^2 a''(z)
+    >>> h = 1e-4
+    >>> a2 = (V_coefficients(top, 0.3 + h)[1] - 2 * a + V_coefficients(top, 0.3 - h)[1]) / h**2
+    >>> bool(abs(d2V_dz2(top, 0.3, 0.0, 1e-4) - 1e-8 * a2) < 1e-6 * abs(1e-8 * a2))
+    True
     """
     z = check_z(z)
     if np.any(np.abs(z) == 1.0):

@@ -52,7 +52,7 @@ def _precession_terms(top: "TippeTop", theta0: float):
 def precession_omega3(top: "TippeTop", theta0: float, phi_dot: float) -> float:
     r"""The spin ω3 [rad/s] of the precession at θ0 with azimuthal rate φ̇ [rad/s].
 
-    From :math:`\ddot\theta = 0` at :math:`\dot\theta = 0` in {eq}`eq-thetaddot`:
+    From :math:`\ddot\theta = 0` at :math:`\dot\theta = 0` in the equation of motion for θ̈ (the book's equation eq-thetaddot):
     :math:`\dot\varphi^2 P - \omega_3\dot\varphi Q - mgR\alpha = 0` with
     :math:`P = I_1\cos\theta_0 - mR^2(\alpha-\cos\theta_0)(1-\alpha\cos\theta_0)`,
     :math:`Q = I_3 + mR^2(1-\alpha\cos\theta_0)`, so
