@@ -47,14 +47,36 @@ def minimum_of_V(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDArray
 
     The minimum is bracketed on :data:`THETA_GRID` and refined with
     ``scipy.optimize.elementwise.find_minimum``.  On a vertical-rotation line
-    the minimum may sit at the pole itself.
+    the minimum may sit at the pole itself.  (:func:`ttlib.atlas.minimal_surface`
+    computes the same surface faster, by Newton steps on dV/dθ.)
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast together.
 
     Returns
     -------
     E_min : ndarray
-        [J]
+        :math:`\min_\theta V` [J], the broadcast shape.
     theta_min : ndarray
-        [rad]
+        Where it is attained [rad].
+
+    Raises
+    ------
+    ValueError
+        If ``D`` or ``lam`` is not finite.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> from ttlib import atlas
+    >>> E, th = minimum_of_V(top, 1e-3, 2e-3)
+    >>> E2, th2 = atlas.minimal_surface(top, 1e-3, 2e-3)
+    >>> round(float(th), 6), bool(abs(E - E2) <= 1e-14 * abs(E))
+    (1.108629, True)
     """
     D = check_finite("D", D)
     lam = check_finite("lam", lam)
@@ -149,11 +171,33 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
     is finite there), or turns closer than ``POLE_SNAP`` = 1e-9 rad to it, the
     turning point is reported as 0 or π.
 
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    D, lam, E : array_like
+        Routh's and Jellett's integrals [kg m²/s] and the energy [J], broadcast together.
+    theta0 : array_like, optional
+        A latitude [rad] inside the allowed band that selects the well (default: the global minimum of V).
+
+    Returns
+    -------
+    theta1, theta2 : ndarray
+        [rad], the broadcast shape; :math:`V(\cos\theta_i) = E` (or a pole).
+
     Raises
     ------
     ValueError
-        If E is below the minimum of V (no motion has these integrals); the
-        message gives the minimum.
+        If an argument is not finite, or E is below the minimum of V (no motion has
+        these integrals; the message gives the minimum), or ``theta0`` is outside the band.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> E_min, th = minimum_of_V(top, 1e-3, 2e-3)
+    >>> t1, t2 = turning_points(top, 1e-3, 2e-3, E_min + 1e-4)
+    >>> bool(t1 < th < t2), bool(abs(V_theta(top, t2, 1e-3, 2e-3) - (E_min + 1e-4)) < 1e-15)
+    (True, True)
     """
     D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     theta0 = np.broadcast_to(_check_energy(top, D, lam, E, theta0), D.shape)
@@ -210,6 +254,20 @@ def rates(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> tu
 
     :math:`\omega_3 = D/(I_3\sqrt d)`, :math:`\dot\varphi = (\lambda + (\alpha-\cos\theta)I_3\omega_3)/(I_1\sin^2\theta)`,
     :math:`\dot\psi = \omega_3 - \dot\varphi\cos\theta`.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+    theta : array_like
+        Inclination [rad], in (0, π) (not checked; φ̇ is infinite at the poles).
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast with ``theta``.
+
+    Returns
+    -------
+    omega3, phi_dot, psi_dot : ndarray
+        [rad/s], the broadcast shape.
     """
     return _rates(top, np.asarray(theta, float), np.asarray(D, float), np.asarray(lam, float))
 
@@ -351,6 +409,20 @@ def nutation_period(top: "TippeTop", D: float, lam: float, E: float,
     with mpmath at ``MP_DPS`` digits, and the turning points are polished in
     that arithmetic.
 
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+        D, lam, E : float
+            Routh's and Jellett's integrals [kg m²/s] and the energy [J], finite scalars.
+        theta0 : float, optional
+            A latitude [rad] inside the allowed band that selects the well (default: the global minimum of V).
+
+    Returns
+    -------
+    float
+        T [s].
+
     Raises
     ------
     ValueError
@@ -374,6 +446,28 @@ def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
     :math:`\Delta\varphi = 2\int_{\theta_1}^{\theta_2}\dot\varphi(\theta)\sqrt{g/(E-V)}\,d\theta`,
     :math:`\Delta\psi = 2\int_{\theta_1}^{\theta_2}(\omega_3 - \dot\varphi\cos\theta)\sqrt{g/(E-V)}\,d\theta`,
     with the substitution of :func:`nutation_period`.
+
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+        D, lam, E : float
+            Routh's and Jellett's integrals [kg m²/s] and the energy [J], finite scalars.
+        theta0 : float, optional
+            A latitude [rad] inside the allowed band that selects the well (default: the global minimum of V).
+
+    Returns
+    -------
+    delta_phi, delta_psi : float
+        [rad].
+
+    Raises
+    ------
+    ValueError
+        Below the minimal energy, for a (numerically) precessional motion, or for a
+        motion through a pole (φ is undefined there).
+    RuntimeError
+        If a quadrature does not return a finite value.
     """
     D, lam, E = _scalar_triple(D, lam, E)
     th1, th2 = turning_points(top, D, lam, E, theta0)
@@ -395,11 +489,37 @@ def state_from_integrals(top: "TippeTop", D: float, lam: float, E: float, theta:
     :math:`\omega_3 = D/(I_3\sqrt{d})`, :math:`\dot\varphi = (\lambda + (\alpha-\cos\theta)I_3\omega_3)/(I_1\sin^2\theta)`,
     :math:`\dot\theta = \pm\sqrt{(E - V)/g}` with the sign ``sign``.
 
+    Parameters
+    ----------
+        top : TippeTop
+            The top's parameters.
+        D, lam, E : float
+            Routh's and Jellett's integrals [kg m²/s] and the energy [J], finite scalars.
+    theta : float
+        Inclination [rad], strictly between 0 and π.
+    sign : {+1, -1}
+        Sign of θ̇.
+    phi, psi : float
+        Azimuth and spin angle [rad] of the state.
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        ``(theta, phi, psi, theta_dot, phi_dot, omega3)`` [rad, rad, rad, rad/s, rad/s, rad/s].
+
     Raises
     ------
     ValueError
         If θ is at a pole (the Euler state is singular there) or outside the
-        allowed region (V > E at θ).
+        allowed region (V > E at θ), or ``sign`` is not ±1.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> from ttlib.integrals import integrals
+    >>> y = state_from_integrals(top, 1e-3, 2e-3, 0.9, 1.0)
+    >>> [round(float(x), 9) for x in integrals(top, y[0], y[3], y[4], y[5])]
+    [0.001, 0.002, 0.9]
     """
     D, lam, E = _scalar_triple(D, lam, E)
     sign = check_sign(sign)
@@ -418,7 +538,21 @@ def state_from_integrals(top: "TippeTop", D: float, lam: float, E: float, theta:
 # ----------------------------------------------------------------------------- the whole motion
 @dataclass(frozen=True)
 class Motion:
-    """θ(t), φ(t), ψ(t) and the rates, from the integrals by quadrature (:func:`motion_from_integrals`)."""
+    r"""θ(t), φ(t), ψ(t) and the rates, from the integrals by quadrature (:func:`motion_from_integrals`).
+
+    Parameters
+    ----------
+    t : ndarray, shape (N,)
+        Times [s].
+    theta, phi, psi : ndarray, shape (N,)
+        Euler angles [rad] (φ, ψ continuous).
+    theta_dot, phi_dot, omega3 : ndarray, shape (N,)
+        Rates [rad/s].
+    period : float
+        Nutation period [s].
+    theta1, theta2 : float
+        Turning latitudes [rad].
+    """
 
     t: NDArray
     theta: NDArray
@@ -484,7 +618,11 @@ def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: Ar
 
     Parameters
     ----------
-    t : array_like
+        top : TippeTop
+            The top's parameters.
+        D, lam, E : float
+            Routh's and Jellett's integrals [kg m²/s] and the energy [J], finite scalars.
+    t : array_like, shape (N,)
         Times [s] after the initial state.
     theta0 : float, optional
         Initial inclination, in the allowed region (default: θ1).
@@ -492,6 +630,17 @@ def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: Ar
         Sign of the initial θ̇.
     phi0, psi0 : float
         Initial azimuth and spin angle [rad].
+
+    Returns
+    -------
+    Motion
+        The sampled motion.
+
+    Raises
+    ------
+    ValueError
+        For bad integrals (as :func:`turning_points`), a motion through a pole or a
+        (numerically) precessional motion.
     """
     D, lam, E = _scalar_triple(D, lam, E)
     t = check_finite("t", t)
