@@ -53,6 +53,18 @@ def net_precession(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) 
     ``numpy.longdouble``.  The scalar, adaptive version is
     :func:`ttlib.separation.precession_per_period` (``scipy.integrate.quad`` at 40 digits).
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam, E : array_like
+        Routh's and Jellett's integrals [kg m²/s] and the energy [J], broadcast together.
+
+    Returns
+    -------
+    ndarray
+        :math:`\Delta\varphi` [rad], the broadcast shape.
+
     Raises
     ------
     ValueError
@@ -124,10 +136,32 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
       (:func:`net_precession`).  With D = λ = 0,
       φ̇ ≡ 0 and the axis swings in a vertical plane: ``"planar"``.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam, E : array_like
+        Routh's and Jellett's integrals [kg m²/s] and the energy [J], broadcast together.
+    rtol : float
+        Relative tolerance for "on the minimal surface" and "φ̇ vanishes at a turning point".
+
+    Returns
+    -------
+    Classification
+        Arrays of the broadcast shape.
+
     Raises
     ------
     ValueError
         If a triple lies below the minimal surface (no motion has it).
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> E_min, _ = minimal_surface(top, 1e-3, 2e-3)
+    >>> c = classify(top, 1e-3, 2e-3, [E_min, E_min + 1e-4])
+    >>> c.kind.tolist(), c.family.tolist()
+    (['precession', 'waves'], ['generic', 'generic'])
     """
     D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     shape = D.shape
@@ -207,10 +241,33 @@ MAP_CODES: dict[int, str] = {0: "no motion (below the minimal surface)", 1: "pre
 
 
 def kind_map(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike) -> NDArray:
-    """The kind of motion as an integer code (:data:`MAP_CODES`), vectorised; 0 below the surface.
+    r"""The kind of motion as an integer code (:data:`MAP_CODES`), vectorised; 0 below the surface.
 
     Unlike :func:`classify`, triples below the minimal surface are not an error
     here but code 0, so that a whole (D, λ) plane at fixed E can be mapped.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam, E : array_like
+        Routh's and Jellett's integrals [kg m²/s] and the energy [J], broadcast together.
+
+    Returns
+    -------
+    ndarray of int
+        Codes of :data:`MAP_CODES`, the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> [MAP_CODES[int(k)] for k in kind_map(top, 1e-3, 2e-3, [0.8, 0.84])]
+    ['no motion (below the minimal surface)', 'waves']
     """
     D, lam, E = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam), check_finite("E", E))
     E_min, th_min = (np.asarray(x) for x in minimal_surface(top, D, lam))
@@ -237,6 +294,25 @@ def well_count(top: "TippeTop", D: ArrayLike, lam: ArrayLike, n: int = 2000) -> 
     Counted as sign changes − → + of the exact (complex-step) dV/dθ on a grid of
     about ``n`` points in (0, π), geometric towards the poles down to 1e-7 rad.
     A minimum *at* a pole (on a vertical-rotation line) is not counted.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast together.
+    n : int
+        About the number of grid points, at least 100.
+
+    Returns
+    -------
+    ndarray of int
+        The number of wells, the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``D`` or ``lam`` is not finite or ``n < 100``.
     """
     D, lam = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam))
     if int(n) < 100:

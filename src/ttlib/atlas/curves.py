@@ -43,6 +43,16 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
         +1 for θ = 0, −1 for θ = π.
     lam : array_like
         Jellett's λ [kg m²/s].
+
+    Returns
+    -------
+    ndarray
+        :math:`V''` at the pole [J/rad²], the shape of ``lam``.
+
+    Raises
+    ------
+    ValueError
+        If ``lam`` is not finite, ``pole`` is not ±1, or α = 1 at θ = 0 (no ratio line).
     """
     lam = check_finite("lam", lam)
     r = P.vertical_ratio(top, pole)
@@ -74,6 +84,27 @@ def pole_threshold(top: "TippeTop", pole: int) -> float:
     the global minimum: V has a single well, see the atlas chapter); below it, its
     energy V(pole) lies *above* the surface, on the boundary of the nutations that
     reach the pole — an energetically unstable vertical spin.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+
+    Returns
+    -------
+    float
+        :math:`\lambda_c` [kg m²/s], 0 or ``inf`` in the limiting cases.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> pole_threshold(top, 1)                          # the upright spin: a minimum for every lambda
+    0.0
+    >>> lc = pole_threshold(top, -1)
+    >>> bool(abs(pole_curvature(top, -1, lc)) < 1e-9 * top.mgR)   # V'' changes sign there
+    True
     """
     K = _pole_K(top, pole)
     grav = pole * top.alpha * top.mgR
@@ -112,7 +143,37 @@ class VerticalRotations:
 
 
 def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRotations:
-    r"""The vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``) with Jellett's λ = ``lam``."""
+    r"""The vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``) with Jellett's λ = ``lam``.
+
+    :math:`D = r_\pm\lambda` (:func:`ttlib.potential.vertical_ratio`),
+    :math:`\omega_3 = D/(I_3\sqrt{d(\pm1)})`, energy V(pole).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+    lam : array_like
+        Jellett's λ [kg m²/s], any shape.
+
+    Returns
+    -------
+    VerticalRotations
+        Arrays of the shape of ``lam``.
+
+    Raises
+    ------
+    ValueError
+        If ``lam`` is not finite, ``pole`` is not ±1, or α = 1 at θ = 0 (no ratio line).
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> vr = vertical_rotations(top, -1, 1e-3)
+    >>> round(float(vr.omega3), 6), bool(abs(vr.E - 0.5 * top.I3 * vr.omega3**2 - top.mgR * (1 + top.alpha)) < 1e-15)
+    (-240.384615, True)
+    """
     lam = np.asarray(check_finite("lam", lam), dtype=float)
     r = P.vertical_ratio(top, pole)
     if not np.isfinite(r):
@@ -160,6 +221,23 @@ def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
     φ̇ keeps its sign; above, it contains θc and φ̇ changes sign (loops).  Since h
     is monotone, θc is unique; it is found by ``brentq``-type bracketing
     (``scipy.optimize.elementwise.find_root``) in z.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast together.
+
+    Returns
+    -------
+    CuspSurface
+        Arrays of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``D`` or ``lam`` is not finite.
     """
     from scipy.optimize import elementwise
 

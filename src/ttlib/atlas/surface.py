@@ -114,6 +114,34 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
     Vectorised (broadcasting ``D`` and ``lam``).  The global minimum over θ ∈ [0, π]
     of V: the two lowest grid minima (:data:`ATLAS_GRID`) are polished and the
     lower kept; on a vertical-rotation line the pole itself is a candidate.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast together.
+
+    Returns
+    -------
+    E_min : ndarray
+        :math:`\min_\theta V(\cos\theta, D, \lambda)` [J], the broadcast shape.
+    theta_min : ndarray
+        The precession latitude θ_min [rad] where it is attained.
+
+    Raises
+    ------
+    ValueError
+        If ``D`` or ``lam`` is not finite.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> E, th = minimal_surface(top, 1e-3, 2e-3)
+    >>> round(float(E), 9), round(float(th), 6)
+    (0.832757903, 1.108629)
+    >>> bool(abs(dV_dtheta(top, th, 1e-3, 2e-3)) < 1e-12 * top.mgR)      # a critical point of V
+    True
     """
     D = check_finite("D", D)
     lam = check_finite("lam", lam)
@@ -163,6 +191,29 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
 
     Where V has two wells, the lower one is on the minimal surface and the
     other is a second branch of precessions with the same (D, λ).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    D, lam : float
+        Routh's and Jellett's integrals [kg m²/s].
+
+    Returns
+    -------
+    list of (float, float)
+        ``(E, theta)`` [J, rad] of each local minimum, sorted by θ.
+
+    Raises
+    ------
+    ValueError
+        If ``D`` or ``lam`` is not finite.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> [(round(E, 9), round(th, 6)) for E, th in local_minima(top, 1e-3, 2e-3)]
+    [(0.832757903, 1.108629)]
     """
     D = float(check_finite("D", D))
     lam = float(check_finite("lam", lam))
