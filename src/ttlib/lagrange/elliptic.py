@@ -200,10 +200,34 @@ def nutation_period(top: "LagrangeTop", L3: float, Lz: float, E: float) -> float
     root at an unstable vertical) it is ``inf``.  A pole on the orbit is
     allowed here (θ stays periodic).
 
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    L3, Lz : float
+        The integrals :math:`L_3 = I_3\omega_3` and :math:`L_z` [kg m²/s].
+    E : float
+        The energy [J].
+
+    Returns
+    -------
+    float
+        T [s] (``inf`` on a separatrix).
+
     Raises
     ------
     ValueError
         For :math:`E < \min V_{\rm eff}` or non-finite input.
+
+    Examples
+    --------
+    >>> from ttlib.lagrange import LagrangeTop
+    >>> top = LagrangeTop(I1=1.0, I3=0.5, Mgl=1.0)
+    >>> L3, Lz, E = top.integrals(0.5, 0.0, 1.0, 5.0)
+    >>> T = nutation_period(top, L3, Lz, E)
+    >>> m = top.exact_motion([0.5, 0.0, 0.0, 0.0, 1.0, 5.0], [0.0, T])
+    >>> bool(abs(m.theta[1] - m.theta[0]) < 1e-9)           # theta returns after one period
+    True
     """
     orb = _orbit_LE(top, L3, Lz, E)
     return orb.period if orb.m < 1.0 else math.inf
@@ -222,6 +246,20 @@ def precession_per_period(top: "LagrangeTop", L3: float, Lz: float, E: float) ->
     :math:`2\Pi(n,k)/P` (:math:`n = \Delta/P\in[0,1)`), on the other side
     :math:`\frac1S[\frac mN 2K + (1-\frac mN)2\Pi(N,k)]` (see the module docstring),
     :math:`\Pi(n,m) = R_F(0,1-m,1) + \tfrac n3R_J(0,1-m,1,1-n)`.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    L3, Lz : float
+        The integrals :math:`L_3 = I_3\omega_3` and :math:`L_z` [kg m²/s].
+    E : float
+        The energy [J].
+
+    Returns
+    -------
+    delta_phi, delta_psi : float
+        [rad].
 
     Raises
     ------

@@ -24,7 +24,29 @@ STEADY_RTOL = 1e-12
 
 
 def root_in_bracket(f, a: float, b: float, fa: float, fb: float) -> float:
-    """A root of ``f`` in [a, b] given the (sign-correct) end values ``fa``, ``fb``."""
+    r"""A root of ``f`` in [a, b] given the (sign-correct) end values ``fa``, ``fb``.
+
+    ``scipy.optimize.brentq`` to full double precision.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(x) -> float``.
+    a, b : float
+        The bracket, ``a < b``.
+    fa, fb : float
+        ``f(a)``, ``f(b)``, of opposite signs (or one of them zero).
+
+    Returns
+    -------
+    float
+        x in [a, b] with f(x) = 0 to rounding.
+
+    Examples
+    --------
+    >>> round(root_in_bracket(lambda x: x * x - 2.0, 0.0, 2.0, -2.0, 2.0), 12)
+    1.414213562373
+    """
     if fa == 0.0:
         return a
     if fb == 0.0:
@@ -138,6 +160,24 @@ def effective_potential(top: "LagrangeTop", theta: ArrayLike, L3: ArrayLike, Lz:
 
 
 def check_integrals(top: "LagrangeTop", L3, Lz, E) -> tuple[float, float, float]:
+    r"""The integrals as floats (0-d arrays accepted), checked.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters (unused; for a uniform call).
+    L3, Lz, E : float
+        [kg m²/s, kg m²/s, J].
+
+    Returns
+    -------
+    L3, Lz, E : float
+
+    Raises
+    ------
+    ValueError
+        If one is not a finite real number (the message names it).
+    """
     return check_scalar("L3", L3), check_scalar("Lz", Lz), check_scalar("E", E)
 
 
@@ -186,6 +226,24 @@ def cubic(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[NDArray, 
 
 
 def cubic_coefficients(top: "LagrangeTop", L3: float, Lz: float, E: float) -> NDArray:
+    r"""The coefficients of :math:`f(u) = \dot u^2`, highest power first (numpy.polyval order).
+
+    :math:`f(u) = \frac{2}{I_1}(E - \frac{L_3^2}{2I_3} - Mgl\,u)(1-u^2) - (\frac{L_z - L_3u}{I_1})^2`.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    L3, Lz : float
+        [kg m²/s].
+    E : float
+        [J].
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        [1/s²]; the leading one is :math:`2Mgl/I_1`.
+    """
     I1 = top.I1
     Ep = E - L3**2 / (2.0 * top.I3)
     return np.array([2.0 * top.Mgl / I1,
@@ -195,6 +253,18 @@ def cubic_coefficients(top: "LagrangeTop", L3: float, Lz: float, E: float) -> ND
 
 
 def cubic_roots(c: NDArray) -> NDArray:
+    r"""The roots of a polynomial (coefficients highest first) as eigenvalues of its companion matrix.
+
+    Parameters
+    ----------
+    c : ndarray, shape (n + 1,)
+        Coefficients, highest power first, leading one non-zero.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        The roots (complex in general).
+    """
     cc = np.trim_zeros(c, "f")
     if cc.size < 2:
         return np.array([])
@@ -231,7 +301,27 @@ def _veff_min(top: "LagrangeTop", L3: float, Lz: float) -> tuple[float, float]:
 
 
 def turning_u(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[float, float]:
-    """(u1, u2) = (cos theta2, cos theta1): the roots of f bounding the motion in [-1, 1]."""
+    r"""(u1, u2) = (cos theta2, cos theta1): the roots of f bounding the motion in [-1, 1].
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    L3, Lz : float
+        The integrals :math:`L_3 = I_3\omega_3` and :math:`L_z` [kg m²/s].
+    E : float
+        The energy [J].
+
+    Returns
+    -------
+    u1, u2 : float
+        :math:`u_1 \le u_2` in [-1, 1].
+
+    Raises
+    ------
+    ValueError
+        If :math:`E < \min V_{\rm eff}`.
+    """
     c = cubic_coefficients(top, L3, Lz, E)
     if not np.any(c):
         raise ValueError("f(u) vanishes identically (a free top at rest): every theta is an "
@@ -273,11 +363,34 @@ def turning_points(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[
     (:math:`L_z = \pm L_3`).  For :math:`E` at the minimum of
     :math:`V_{\rm eff}` (within :data:`STEADY_RTOL`), θ1 = θ2.
 
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    L3, Lz : float
+        The integrals :math:`L_3 = I_3\omega_3` and :math:`L_z` [kg m²/s].
+    E : float
+        The energy [J].
+
+    Returns
+    -------
+    theta1, theta2 : float
+        [rad], :math:`0 \le \theta_1 \le \theta_2 \le \pi`.
+
     Raises
     ------
     ValueError
         If :math:`E < \min V_{\rm eff}` for these :math:`L_3, L_z` (the
         message gives the minimum), or for non-finite input.
+
+    Examples
+    --------
+    >>> from ttlib.lagrange import LagrangeTop
+    >>> top = LagrangeTop(I1=1.0, I3=0.5, Mgl=1.0)
+    >>> L3, Lz, E = top.integrals(0.5, 0.0, 1.0, 5.0)      # theta_dot = 0 at theta = 0.5
+    >>> t1, t2 = turning_points(top, L3, Lz, E)
+    >>> bool(abs(t1 - 0.5) < 1e-12 or abs(t2 - 0.5) < 1e-12)
+    True
     """
     L3, Lz, E = check_integrals(top, L3, Lz, E)
     u1, u2 = turning_u(top, L3, Lz, E)

@@ -94,6 +94,20 @@ def vertical_rotation(top: "LagrangeTop", omega3: float, theta: float = 0.0) -> 
     Returns ``(theta, 0, 0, 0, 0, omega3)``; an equilibrium of the vector
     equations for every ``omega3`` (stable or not, see :meth:`sleeping_top_stable`).
 
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    omega3 : float
+        The spin [rad/s].
+    theta : {0, pi}
+        The pole [rad].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        The Euler state.
+
     Raises
     ------
     ValueError
@@ -112,6 +126,32 @@ def critical_spin(top: "LagrangeTop", theta: float = 0.0) -> float:
     At θ = 0 the condition is :math:`L_3^2 > 4I_1Mgl`, at θ = π
     :math:`L_3^2 > -4I_1Mgl`: :math:`\omega_c = 2\sqrt{\pm I_1Mgl}/I_3`, or 0
     when the vertical is below the pivot (always stable).
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    theta : {0, pi}
+        The pole [rad].
+
+    Returns
+    -------
+    float
+        :math:`\omega_c` [rad/s].
+
+    Raises
+    ------
+    ValueError
+        If ``theta`` is not 0 or π.
+
+    Examples
+    --------
+    >>> from ttlib.lagrange import LagrangeTop
+    >>> top = LagrangeTop(I1=1.0, I3=0.5, Mgl=1.0)
+    >>> critical_spin(top), critical_spin(top, 3.141592653589793)   # 2 sqrt(I1 Mgl)/I3; hanging: 0
+    (4.0, 0.0)
+    >>> sleeping_top_stable(top, 4.1), sleeping_top_stable(top, 3.9)
+    (True, False)
     """
     theta = check_real("theta", theta)
     if theta not in (0.0, math.pi):
@@ -127,6 +167,24 @@ def sleeping_top_stable(top: "LagrangeTop", omega3: float, theta: float = 0.0) -
     standing top, :math:`Mgl > 0`; always true for :math:`Mgl < 0`);
     θ = π: :math:`L_3^2 > -4I_1Mgl`.  At equality the vertical is marginal
     (returns ``False``); a free top (:math:`Mgl = 0`) needs :math:`L_3 \ne 0`.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    omega3 : float
+        The spin [rad/s].
+    theta : {0, pi}
+        The pole [rad].
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    ValueError
+        If ``theta`` is not 0 or π, or ``omega3`` is not finite.
     """
     omega3 = check_real("omega3", omega3)
     critical_spin(top, theta)       # validates theta
@@ -140,6 +198,27 @@ def planar_pendulum(top: "LagrangeTop", theta0: float, theta_dot0: float, phi0: 
     The axis swings in the vertical plane of azimuth ``phi0`` (it passes
     through a pole — φ jumps by π there — so :meth:`exact_motion` does not
     cover it).
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    theta0 : float
+        Initial inclination [rad] in [0, π].
+    theta_dot0 : float
+        Initial θ̇ [rad/s].
+    phi0 : float
+        Azimuth of the plane [rad].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        The Euler state.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or θ0 is outside [0, π].
     """
     theta0 = check_angle("theta0", theta0, False)
     return np.array([theta0, check_real("phi0", phi0), 0.0,
@@ -152,6 +231,17 @@ def spherical_pendulum(top: "LagrangeTop", theta0: float, theta_dot0: float, phi
 
     Returns ``(theta0, phi0, 0, theta_dot0, phi_dot0, 0)``; then
     :math:`L_z = I_1\dot\varphi\sin^2\theta`.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    theta0 : float
+        Initial inclination [rad] in [0, π].
+    theta_dot0, phi_dot0 : float
+        Initial rates [rad/s].
+    phi0 : float
+        Initial azimuth [rad].
     """
     theta0 = check_angle("theta0", theta0, False)
     return np.array([theta0, check_real("phi0", phi0), 0.0,
@@ -178,6 +268,15 @@ def precession_rates(top: "LagrangeTop", theta0: float, omega3: float) -> tuple[
         :math:`\cos\theta_0 = 0` (taken as :math:`|\cos\theta_0| < 10^{-12}`, so
         that ``numpy.pi/2`` counts) the equation is linear and only the slow
         rate :math:`Mgl/(I_3\omega_3)` exists (a 1-tuple).
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    theta0 : float
+        Inclination [rad], in (0, π).
+    omega3 : float
+        Spin [rad/s].
 
     Raises
     ------
@@ -214,6 +313,24 @@ def steady_precession(top: "LagrangeTop", theta0: float, omega3: float, which: s
     r"""Euler state ``(theta0, phi0, psi0, 0, phi_dot, omega3)`` of a steady precession.
 
     ``phi_dot`` is the ``"slow"`` or ``"fast"`` rate of :meth:`precession_rates`.
+
+    Parameters
+    ----------
+    top : LagrangeTop
+        The top's parameters.
+    theta0 : float
+        Inclination [rad], in (0, π).
+    omega3 : float
+        Spin [rad/s].
+    which : {"slow", "fast"}
+        Which rate of :meth:`precession_rates`.
+    phi0, psi0 : float
+        Initial azimuth and spin angle [rad].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        The Euler state.
 
     Raises
     ------
