@@ -253,17 +253,25 @@ def cubic_coefficients(top: "LagrangeTop", L3: float, Lz: float, E: float) -> ND
 
 
 def cubic_roots(c: NDArray) -> NDArray:
-    r"""The roots of a polynomial (coefficients highest first) as eigenvalues of its companion matrix.
+    r"""The real roots of a polynomial (coefficients highest first), polished by three Newton steps.
+
+    ``numpy.roots`` (eigenvalues of the companion matrix); roots whose imaginary part is
+    below 1e-9 of their modulus count as real.  Leading zero coefficients are dropped.
 
     Parameters
     ----------
     c : ndarray, shape (n + 1,)
-        Coefficients, highest power first, leading one non-zero.
+        Coefficients, highest power first.
 
     Returns
     -------
-    ndarray, shape (n,)
-        The roots (complex in general).
+    ndarray, shape (k,)
+        The real roots, k ≤ n (empty for a constant).
+
+    Examples
+    --------
+    >>> sorted(round(float(r), 12) for r in cubic_roots(np.array([1.0, -6.0, 11.0, -6.0])))
+    [1.0, 2.0, 3.0]
     """
     cc = np.trim_zeros(c, "f")
     if cc.size < 2:
