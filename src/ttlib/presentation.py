@@ -12,7 +12,7 @@ __all__ = ["errata_table"]
 
 
 def errata_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> str:
-    """A Markdown table of the records: place, formula, verdict, correction.
+    r"""A Markdown table of the records: place, formula, verdict, correction.
 
     Parameters
     ----------
@@ -20,6 +20,18 @@ def errata_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> st
     link : bool
         Link each erratum's verdict to its appendix section ``errata-<id>``
         (MyST ``{ref}`` role).
+
+    Returns
+    -------
+    str
+        The table, one row per record (header and separator first); ``|`` inside
+        formulas written as ``\vert``.
+
+    Examples
+    --------
+    >>> from ttlib.errata import by_id
+    >>> print(errata_table((by_id("list-b-g"),), link=False).splitlines()[0])
+    | id | section | place | formula | verdict | corrected |
     """
     rows = ["| id | section | place | formula | verdict | corrected |", "|---|---|---|---|---|---|"]
     for r in records:

@@ -77,6 +77,28 @@ class Evidence:
 # --------------------------------------------------------------------------- states
 
 def random_rational(rng: random.Random, lo: float, hi: float, den: int = 1000) -> sp.Rational:
+    r"""A random rational number in [lo, hi] with denominator ``den``.
+
+    Parameters
+    ----------
+    rng : random.Random
+        The generator (seeded by the caller, so that the states are reproducible).
+    lo, hi : float
+        The interval.
+    den : int
+        The denominator.
+
+    Returns
+    -------
+    sympy.Rational
+
+    Examples
+    --------
+    >>> import random
+    >>> x = random_rational(random.Random(1), 0.1, 0.2)
+    >>> bool(sp.Rational(1, 10) <= x <= sp.Rational(1, 5)), x.q <= 1000
+    (True, True)
+    """
     return sp.Rational(rng.randint(int(lo * den), int(hi * den)), den)
 
 
@@ -90,6 +112,22 @@ def _circle_angle(rng: random.Random, min_sin=sp.Rational(1, 10)) -> sp.Expr:
 
 
 def random_parameters(rng: random.Random) -> dict[str, sp.Rational]:
+    r"""Random exact parameters of an admissible tippe top.
+
+    m ∈ [0.01, 0.5] kg, R ∈ [0.01, 0.1] m, :math:`I_3 = k_3 mR^2` with
+    :math:`k_3 \in [0.2, 0.7]`, :math:`I_1 = \gamma I_3` with γ ∈ [0.55, 1.6],
+    α ∈ [0.05, 0.95], g ∈ [1, 20] m/s², all rational.
+
+    Parameters
+    ----------
+    rng : random.Random
+        The generator.
+
+    Returns
+    -------
+    dict of str to sympy.Rational
+        Keys ``m, R, alpha, I1, I3, g`` [kg, m, 1, kg m², kg m², m/s²].
+    """
     m = random_rational(rng, 0.01, 0.5)
     R = random_rational(rng, 0.01, 0.1)
     k3 = random_rational(rng, 0.2, 0.7)
@@ -110,6 +148,11 @@ def kane_vectors() -> dict[str, sp.Matrix]:
     rolling constraints), ``s_z`` (height of CM, as a 1×1 matrix); with
     ``<key>_dot`` their total time derivatives, which contain the plain
     acceleration symbols of :func:`acc_symbols`.
+
+    Returns
+    -------
+    dict of str to sympy.Matrix
+        3×1 matrices (``s_z`` and the energy are scalars), in plain symbols.
     """
     from .. import kane as K
     S = K.kane_system()
@@ -144,7 +187,13 @@ def kane_vectors() -> dict[str, sp.Matrix]:
 
 @lru_cache(maxsize=None)
 def acc_symbols() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol]:
-    """Plain symbols for θ̈, φ̈, ω̇3 used in :func:`kane_vectors`."""
+    r"""Plain symbols for θ̈, φ̈, ω̇3 used in :func:`kane_vectors`.
+
+    Returns
+    -------
+    tuple of sympy.Symbol
+        ``(theta_ddot, phi_ddot, omega3_dot)``.
+    """
     return sp.symbols("theta_ddot phi_ddot omega3_dot", real=True)
 
 
@@ -193,7 +242,20 @@ class Ctx:
 
 @lru_cache(maxsize=None)
 def contexts(n: int = N_STATES, seed: int = 20070309) -> tuple[Ctx, ...]:
-    """``n`` random exact states (deterministic for a given seed)."""
+    r"""``n`` random exact states (deterministic for a given seed).
+
+    Parameters
+    ----------
+    n : int
+        Number of states.
+    seed : int
+        Seed of ``random.Random``.
+
+    Returns
+    -------
+    tuple of Ctx
+        Cached: the same tuple for the same arguments.
+    """
     rng = random.Random(seed)
     out = []
     for _ in range(n):
@@ -223,10 +285,32 @@ def _abs(x: sp.Expr) -> float:
 
 
 def residual(value, reference) -> float:
-    """Largest ``|value - reference|`` over the components, relative to the largest ``|reference|``.
+    r"""Largest ``|value - reference|`` over the components, relative to the largest ``|reference|``.
 
     Exact (0.0) when both are rational and equal; otherwise evaluated to 60 digits.
     A reference that is identically zero is compared in absolute terms.
+
+    Parameters
+    ----------
+    value, reference : number, sympy expression, Matrix or tuple
+        Of matching shapes.
+
+    Returns
+    -------
+    float
+        The relative residual (0.0 for exact equality).
+
+    Raises
+    ------
+    ValueError
+        If the shapes differ.
+
+    Examples
+    --------
+    >>> residual(sp.Rational(1, 3), sp.Rational(1, 3)), residual(sp.sqrt(2) ** 2, 2)
+    (0.0, 0.0)
+    >>> round(residual((3, 4), (3, 5)), 12)
+    0.2
     """
     v, r = _flat(value), _flat(reference)
     if len(v) != len(r):
@@ -244,7 +328,7 @@ Formula = Callable[[Ctx], object]
 
 def compare(reference: Formula, printed: Formula, corrected: Formula | None = None,
             states: Sequence[Ctx] | None = None, detail: str = "") -> Evidence:
-    """Evaluate ``printed`` (and ``corrected``) against ``reference`` at exact states.
+    r"""Evaluate ``printed`` (and ``corrected``) against ``reference`` at exact states.
 
     Parameters
     ----------
@@ -254,6 +338,11 @@ def compare(reference: Formula, printed: Formula, corrected: Formula | None = No
         Default :func:`contexts`.
     detail : str
         Description of the computation for the report.
+
+    Returns
+    -------
+    Evidence
+        The worst residuals over the states, and whether each is below :data:`TOL`.
     """
     states = contexts() if states is None else states
     rp = max(residual(printed(c), reference(c)) for c in states)
@@ -262,23 +351,77 @@ def compare(reference: Formula, printed: Formula, corrected: Formula | None = No
 
 
 def claim(printed_holds: bool, corrected_holds: bool | None, n: int, detail: str) -> Evidence:
-    """Evidence for a computed qualitative claim (no residuals)."""
+    r"""Evidence for a computed qualitative claim (no residuals).
+
+    Parameters
+    ----------
+    printed_holds : bool
+        Whether the claim as printed holds.
+    corrected_holds : bool or None
+        Whether the corrected claim holds (None if none is given).
+    n : int
+        Number of cases checked.
+    detail : str
+        What was computed.
+
+    Returns
+    -------
+    Evidence
+    """
     return Evidence(bool(printed_holds), None if corrected_holds is None else bool(corrected_holds),
                     None, None, n, detail)
 
 
 def cross(a: sp.Matrix, b: sp.Matrix) -> sp.Matrix:
-    """Cross product of 3×1 matrices."""
+    r"""Cross product of 3×1 matrices.
+
+    Parameters
+    ----------
+    a, b : sympy.Matrix, shape (3, 1)
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        :math:`a \times b`.
+
+    Examples
+    --------
+    >>> cross(sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0])).T
+    Matrix([[0, 0, 1]])
+    """
     return a.cross(b)
 
 
 def dot(a: sp.Matrix, b: sp.Matrix) -> sp.Expr:
-    """Scalar product of 3×1 matrices."""
+    r"""Scalar product of 3×1 matrices.
+
+    Parameters
+    ----------
+    a, b : sympy.Matrix, shape (3, 1)
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`a\cdot b`.
+    """
     return (a.T * b)[0]
 
 
 def energy_at(params: dict, theta: sp.Expr, theta_dot: sp.Expr, phi_dot: sp.Expr, omega3: sp.Expr) -> sp.Expr:
-    """Kane's energy (:func:`ttlib.kane.kane_energy`) at the given numbers."""
+    r"""Kane's energy (:func:`ttlib.kane.kane_energy`) at the given numbers.
+
+    Parameters
+    ----------
+    params : dict
+        The top's parameters (:func:`random_parameters`).
+    theta, theta_dot, phi_dot, omega3 : sympy.Expr
+        The state [rad, rad/s, rad/s, rad/s], exact.
+
+    Returns
+    -------
+    sympy.Expr
+        The energy [J], exact.
+    """
     from .. import kane as K
     P = K.plain_symbols()
     subs = {K.PARAMETERS[k]: v for k, v in params.items()}

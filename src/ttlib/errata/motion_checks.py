@@ -14,17 +14,41 @@ from .states import (  # noqa: F401
 # --- section 1 / 2: vectors ----------------------------------------------------------
 
 def check_intro_jellett():
+    r"""The evidence for the records ``intro-jellett``, ``prop2-lambda``: Jellett's integral in vector form.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(jellett_lam, lambda c: -dot(c.L, c.a), lambda c: -dot(c.L, c.a) / c.R,
                    detail="-L.a and -L.a/R against I1 phi_dot sin^2(theta) - (alpha - cos theta) I3 omega3")
 
 
 def check_intro_energy_rate():
+    r"""The evidence for the record ``intro-energy-rate``: energy decay of the sliding top.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare_sliding(lambda s: dot(s["vA"], s["Ff"]),
                             detail="dE/dt = m v_CM.dv_CM/dt + omega.dL/dt + m g v_CM.zhat with "
                                    "F = g_n zhat + F_f (vertical reaction, horizontal friction) against v_A.F_f")
 
 
 def check_omega_ref():
+    r"""The evidence for the record ``sec2-omega-ref``: frame angular velocity.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     ref = lambda c: (cross(c.e1, c.e1_dot) + cross(c.e2, c.e2_dot) + cross(c.e3, c.e3_dot)) / 2  # noqa: E731
     return compare(ref, lambda c: -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3,
                    detail="frame angular velocity (1/2) sum e_i x de_i/dt of the frame (phi, theta) in the Kane model")
@@ -35,6 +59,14 @@ def _omega_ref(c):
 
 
 def check_omega():
+    r"""The evidence for the record ``sec2-omega``: angular velocity of the body.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: (c.omega, c.omega),
                    lambda c: (_omega_ref(c) + c.psd * c.e3,
                               -c.phd * c.s * c.e1 + c.thd * c.e2 + (c.psd + c.phd * c.c) * c.e3),
@@ -42,6 +74,14 @@ def check_omega():
 
 
 def check_frame_derivatives():
+    r"""The evidence for the record ``sec2-frame-derivatives``: derivatives of the frame vectors.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         w = _omega_ref(c)
         return (cross(w, c.e1), c.phd * c.c * c.e2 - c.thd * c.e3,
@@ -56,18 +96,42 @@ def _P3(c):
 
 
 def check_inertia_inverse():
+    r"""The evidence for the record ``sec2-inertia-inverse``: inverse inertia tensor.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.Imat.inv(),
                    lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1,
                    detail="against the matrix inverse of I1 1 + (I3 - I1) e3 e3^T")
 
 
 def check_newton_euler():
+    r"""The evidence for the record ``eq-ttnewton-ttdynamic``: motion of CM and rotation about CM under the contact force.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.L_dot, lambda c: cross(c.a, c.m * c.vC_dot + c.m * c.g * c.zhat),
                    detail="with F defined by (TTnewton), F = m dv_CM/dt + m g zhat, "
                           "(TTdynamic) dL/dt = a x F holds on Kane's motions")
 
 
 def check_axis_equation():
+    r"""The evidence for the record ``eq-ttnewtondyn-axis``: the axis moves with the body.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         Iinv = (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1
         return (cross(c.omega, c.e3), cross(Iinv * c.L, c.e3),
@@ -77,6 +141,14 @@ def check_axis_equation():
 
 
 def check_vertical_constraint():
+    r"""The evidence for the record ``sec2-vertical-constraint``: the sphere stays on the plane.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         oxad = oxa_dot(c)
         sdd = c.vC_dot
@@ -88,6 +160,14 @@ def check_vertical_constraint():
 
 
 def check_contact_velocity():
+    r"""The evidence for the record ``sec2-contact-velocity``: the contact velocity is horizontal.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         vA = c.vC + cross(c.omega, c.a)
         return (dot(c.zhat, c.vC + c.a_dot), dot(c.zhat, c.vC + cross(c.omega, c.a)), dot(c.zhat, vA),
@@ -98,11 +178,27 @@ def check_contact_velocity():
 
 
 def check_normal_force():
+    r"""The evidence for the record ``sec2-normal-force``: vertical reaction.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: dot(c.zhat, c.F), lambda c: c.m * c.g - c.m * dot(c.zhat, oxa_dot(c)),
                    detail="against the vertical component of F = m dv_CM/dt + m g zhat")
 
 
 def check_submanifold():
+    r"""The evidence for the record ``eq-submanifold``: the equations rewritten for the contact velocity.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         oxad = oxa_dot(c)
         vA_dot = c.vC_dot + oxad
@@ -116,6 +212,14 @@ def check_submanifold():
 
 
 def check_prop1():
+    r"""The evidence for the record ``eq-proprtt``: the closed rolling system and its contact force.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         oxad = oxa_dot(c)
         return (cross(c.a, c.m * c.g * c.zhat - c.m * oxad), cross(c.omega, c.e3),
@@ -127,6 +231,14 @@ def check_prop1():
 # --- section 3 ------------------------------------------------------------------------
 
 def check_frame_components():
+    r"""The evidence for the record ``sec3-frame-components``: zhat, a and omega in the moving frame.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: (c.zhat, c.a, c.omega),
                    lambda c: (-c.s * c.e1 + c.c * c.e3, c.R * (c.s * c.e1 + (c.alpha - c.c) * c.e3),
                               -c.phd * c.s * c.e1 + c.thd * c.e2 + c.w3 * c.e3),
@@ -134,12 +246,36 @@ def check_frame_components():
 
 
 def comp1(c):
+    r"""The paper's expression ``comp1`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return (c.I3 * c.w3 * c.thd - 2 * c.I1 * c.phd * c.thd * cc - c.I1 * c.phdd * s
             + mR2 * A * (-c.phdd * s * A - 2 * c.phd * c.thd * cc * A - c.w3d * s - c.w3 * c.thd * cc))
 
 
 def comp2(c):
+    r"""The paper's expression ``comp2`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return (c.I1 * c.thdd - c.I1 * c.phd**2 * s * cc + c.I3 * c.w3 * c.phd * s
             + mR2 * s * (c.thd**2 * c.alpha + c.w3 * c.phd * s**2 + c.thdd * s + c.phd**2 * s**2 * A)
@@ -148,11 +284,36 @@ def comp2(c):
 
 
 def comp3(c):
+    r"""The paper's expression ``comp3`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return c.I3 * c.w3d + mR2 * s * (2 * c.phd * c.thd * cc * A + c.phdd * s * A + c.w3d * s + c.w3 * c.thd * cc)
 
 
 def check_comp(f):
+    r"""The check of a component of the equations of motion as the paper prints it, ``f(c) = lhs - rhs``.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(c)`` for a :class:`ttlib.errata.evaluation.Ctx`: the printed equation's
+        left minus right side, evaluated at Kane's accelerations.
+
+    Returns
+    -------
+    callable
+        A check function, ``() -> Evidence``: exactly zero residual if the equation is correct.
+    """
     return lambda: compare(lambda c: 0, f, detail="lhs - rhs at Kane's accelerations (exactly zero if correct)")
 
 
@@ -162,6 +323,18 @@ def _den(c):
 
 
 def thdd_paper(c):
+    r"""The paper's expression ``thdd_paper`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     s, cc, A, mR2 = c.s, c.c, c.alpha - c.c, c.m * c.R**2
     return s / (c.I1 + mR2 * (A**2 + s**2)) * (
         c.phd**2 * (-mR2 * A * (1 - c.alpha * cc) + c.I1 * cc)
@@ -169,17 +342,55 @@ def thdd_paper(c):
 
 
 def phdd_paper(c):
+    r"""The paper's expression ``phdd_paper`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     mR2 = c.m * c.R**2
     return (c.w3 * c.thd / c.s * (c.I3**2 + mR2 * c.I3 * (1 - c.alpha * c.c)) / _den(c)
             - 2 * c.phd * c.thd * c.c / c.s)
 
 
 def w3d_paper(c):
+    r"""The paper's expression ``w3d_paper`` at the state ``c``.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        The expression at the state (exact).
+    """
     mR2 = c.m * c.R**2
     return -c.w3 * c.thd * c.s * (mR2 * c.I3 * (c.alpha - c.c) + mR2 * c.I1 * c.c) / _den(c)
 
 
 def check_acc(f, name):
+    r"""The check of a printed formula for one acceleration against Kane's.
+
+    Parameters
+    ----------
+    f : callable
+        ``f(c)`` for a :class:`ttlib.errata.evaluation.Ctx`: the printed expression.
+    name : str
+        The attribute of the Ctx that holds Kane's value (``"thdd"``, ``"phdd"``, ``"w3d"``).
+
+    Returns
+    -------
+    callable
+        A check function, ``() -> Evidence``.
+    """
     return lambda: compare(lambda c: getattr(c, name), f, detail=f"against Kane's {name}")
 
 
@@ -191,11 +402,27 @@ def _d_dot(c):
 
 def check_routh():
     # D = I3 w3 sqrt(d): dD/dt * 2 sqrt(d) / I3 = 2 dw3/dt d + w3 dd/dt (rational)
+    r"""The evidence for the record ``sec3-routh``: Routh's integral is conserved.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: 0, lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c),
                    detail="d/dt of I3 omega3 sqrt(d) along Kane's motions, times 2 sqrt(d)/I3")
 
 
 def check_jellett():
+    r"""The evidence for the records ``sec3-jellett``, ``eq-jellett``: Jellett's integral is conserved.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def dlam(c):
         return (c.I1 * (c.phdd * c.s**2 + 2 * c.phd * c.s * c.c * c.thd)
                 - c.s * c.thd * c.I3 * c.w3 - (c.alpha - c.c) * c.I3 * c.w3d)
@@ -214,6 +441,14 @@ def _E_paper(c, phd=None, w3=None, thd=None):
 
 
 def check_energy():
+    r"""The evidence for the records ``sec3-energy``, ``eq-energy``: the energy in Euler angles.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.E, _E_paper, detail="against Kane's T + m g z_C (RigidBody.kinetic_energy)")
 
 
@@ -223,6 +458,14 @@ def _D2_bracket(c, cz):
 
 
 def check_prop2_D():
+    r"""The evidence for the records ``prop2-d``, ``eq-routh``: Routh's integral in vector form.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: ((c.I3 * c.w3) ** 2 * c.d,) * 2,
                    lambda c: (dot(c.omega, c.e3) ** 2 * _D2_bracket(c, dot(c.zhat, c.e3)),
                               c.w3**2 * (c.I1 * c.I3 + c.m * c.R**2 * c.I3 * (c.alpha - c.c) ** 2
@@ -231,6 +474,14 @@ def check_prop2_D():
 
 
 def check_prop2_E():
+    r"""The evidence for the record ``prop2-e``: the energy in vector form.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: (c.E, c.E),
                    lambda c: (c.m * dot(c.vC, c.vC) / 2 + dot(c.omega, c.L) / 2 + c.m * c.g * c.s_z[0],
                               _E_paper(c)),
@@ -238,12 +489,28 @@ def check_prop2_E():
 
 
 def check_proof_adot():
+    r"""The evidence for the record ``proof-jellett``: the contact vector's rate in Jellett's proof.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.a_dot, lambda c: c.alpha * c.e3_dot - c.R * sp.zeros(3, 1),
                    lambda c: c.R * (c.alpha * c.e3_dot - sp.zeros(3, 1)),
                    detail="da/dt against alpha d(e3)/dt - R d(zhat)/dt and R(alpha d(e3)/dt - d(zhat)/dt)")
 
 
 def check_proof_omega_inverse():
+    r"""The evidence for the record ``proof-omega-inverse``: omega from L.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.omega,
                    lambda c: (sp.eye(3) + (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
                    lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
@@ -251,11 +518,27 @@ def check_proof_omega_inverse():
 
 
 def check_omega_dot_L():
+    r"""The evidence for the record ``proof-omega-dot-l``: the identity used for dE/dt.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: dot(c.omega, c.L_dot), lambda c: dot(c.omega_dot, c.L),
                    detail="both sides along Kane's motions")
 
 
 def check_proof_energy_rate():
+    r"""The evidence for the record ``proof-energy-rate``: energy balance of the sliding top.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def chain(sign):
         def f(s):
             c, F, vA, vCM = s["c"], s["F"], s["vA"], s["vCM"]
@@ -269,6 +552,14 @@ def check_proof_energy_rate():
 
 
 def check_routh_Ddot():
+    r"""The evidence for the record ``proof-routh-ddot``: time derivative of D.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         z = dot(c.zhat, c.e3)
         dprime = -2 * c.beta * (c.alpha - z) - 2 * c.beta * c.gamma * z
@@ -285,6 +576,14 @@ def check_routh_Ddot():
 
 
 def check_deriverouth():
+    r"""The evidence for the record ``eq-deriverouth``: the 3-component used for dD/dt.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(c):
         z = dot(c.zhat, c.e3)
         w3d = dot(c.omega_dot, c.e3)
@@ -296,5 +595,13 @@ def check_deriverouth():
 
 
 def check_e1():
+    r"""The evidence for the record ``proof-routh-e1``: 1 in terms of 3 and zhat.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.e1, lambda c: (c.e3 * dot(c.zhat, c.e3) - c.zhat) / sp.sqrt(1 - dot(c.zhat, c.e3) ** 2),
                    detail="against the frame vector e1")

@@ -27,7 +27,16 @@ def _atlas_plane(top, n=7):
 
 
 def check_atlas_surface_precessions():
-    """Simulations started on the minimal surface (theta_dot = 0 at theta_min) keep theta constant."""
+    r"""Simulations started on the minimal surface (theta_dot = 0 at theta_min) keep theta constant.
+
+    Used by the record ``atlas-surface-precessions``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import atlas, separation
     from ..simulation import simulate
@@ -47,7 +56,16 @@ def check_atlas_surface_precessions():
 
 
 def check_atlas_lines_e_h():
-    """Is every vertical rotation a point of the minimal surface?"""
+    r"""Is every vertical rotation a point of the minimal surface?
+
+    Used by the record ``atlas-lines-e-h``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import atlas
     printed, corrected, n, parts = True, True, 0, []
@@ -69,7 +87,16 @@ def check_atlas_lines_e_h():
 
 
 def check_atlas_above():
-    """Generic triples above the surface are nutations with waves, cusps or loops."""
+    r"""Generic triples above the surface are nutations with waves, cusps or loops.
+
+    Used by the record ``atlas-above``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import atlas
     kinds, n = set(), 0
@@ -87,7 +114,16 @@ def check_atlas_above():
 
 
 def check_atlas_f_g():
-    """Above D = 0: spherical-pendulum type (phi_dot of one sign); above D = lambda = 0: planar."""
+    r"""Above D = 0: spherical-pendulum type (phi_dot of one sign); above D = lambda = 0: planar.
+
+    Used by the record ``atlas-f-g``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import atlas
     ok, n = True, 0
@@ -105,7 +141,16 @@ def check_atlas_f_g():
 
 
 def check_list_f_iii_loops():
-    """Which turning circle do the loops touch?"""
+    r"""Which turning circle do the loops touch?
+
+    Used by the record ``list-f-iii-loops``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import atlas
     at, n = set(), 0
@@ -124,8 +169,17 @@ def check_list_f_iii_loops():
 
 
 def check_final_stationary():
-    """Among the rolling precessions and vertical spins, the contact force is vertical only for the
-    vertical spins and the tumbling motions (centre of mass at rest)."""
+    r"""Among the rolling precessions and vertical spins, the contact force is vertical only for the
+    vertical spins and the tumbling motions (centre of mass at rest).
+
+    Used by the record ``final-stationary``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     import numpy as np
     from .. import friction, special, stability
     ok, n = True, 0

@@ -482,7 +482,28 @@ ERRATA: tuple[Erratum, ...] = (
 
 
 def by_id(id: str) -> Erratum:
-    """The record with identifier ``id``."""
+    r"""The record with identifier ``id``.
+
+    Parameters
+    ----------
+    id : str
+        The record's identifier (e.g. ``"list-b-g"``).
+
+    Returns
+    -------
+    Erratum
+        The record with identifier ``id``.
+
+    Raises
+    ------
+    ValueError
+        If no record has it.
+
+    Examples
+    --------
+    >>> by_id("list-b-g").verdict
+    'wrong'
+    """
     for r in ERRATA:
         if r.id == id:
             return r
@@ -490,12 +511,29 @@ def by_id(id: str) -> Erratum:
 
 
 def errata_only() -> tuple[Erratum, ...]:
-    """The records whose verdict is 'wrong' or 'claim fails'."""
+    r"""The records whose verdict is 'wrong' or 'claim fails'.
+
+    Returns
+    -------
+    tuple of Erratum
+        The records whose verdict is ``"wrong"`` or ``"claim fails"``, in the order of :data:`ERRATA`.
+
+    Examples
+    --------
+    >>> all(r.verdict in ("wrong", "claim fails") for r in errata_only())
+    True
+    """
     return tuple(r for r in ERRATA if r.is_erratum)
 
 
 def check_all() -> dict[str, Evidence]:
-    """Run every check; ``{id: Evidence}``."""
+    r"""Run every check; ``{id: Evidence}``.
+
+    Returns
+    -------
+    dict of str to Evidence
+        ``{id: record.check()}`` for every record (slow: about a minute).
+    """
     return {r.id: r.check() for r in ERRATA}
 
 
@@ -504,6 +542,26 @@ def paper_equation_labels(path: Path | str | None = None) -> set[str]:
 
     Labels of figures are excluded (everything labelled inside ``equation``,
     ``gather``, ``align``, ``multline`` and ``subequations`` counts).
+
+    Parameters
+    ----------
+    path : path-like, optional
+        The LaTeX source (default :data:`PAPER_TEX`).
+
+    Returns
+    -------
+    set of str
+        The labels.
+
+    Raises
+    ------
+    ValueError
+        If the file does not exist.
+
+    Examples
+    --------
+    >>> paper_equation_labels() == PAPER_EQUATION_LABELS
+    True
     """
     path = Path(PAPER_TEX if path is None else path)
     if not path.is_file():

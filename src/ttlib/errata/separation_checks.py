@@ -16,25 +16,65 @@ from .states import (  # noqa: F401
 # --- section 4 ----------------------------------------------------------------------------
 
 def check_phidot():
+    r"""The evidence for the record ``sec4-phidot``: phi_dot from Jellett's integral.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.phd, lambda c: (jellett_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
                    detail="phi_dot from Jellett's integral against the state's phi_dot")
 
 
 def check_separation():
+    r"""The evidence for the record ``sec4-separation``: the energy separates.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.E, lambda c: g_sepeq(c, c.z) * c.thd**2 + V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="g theta_dot^2 + V(z, D, lambda) (printed g, V) against Kane's energy")
 
 
 def check_sepeq_g():
+    r"""The evidence for the record ``eq-sepeq-g``: kinetic coefficient g.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(g_ref, lambda c: g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
 
 
 def check_sepeq_V():
+    r"""The evidence for the record ``eq-sepeq-v``: effective potential V.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(V_ref, lambda c: V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="against Kane's energy at theta_dot = 0, with D and lambda of the state")
 
 
 def check_d_g_positive():
+    r"""The evidence for the record ``sec4-positivity``: g > 0 and d > 0 on [-1, 1].
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     rng = random.Random(7)
     zz = sp.Symbol("z")
     worst = []
@@ -58,6 +98,14 @@ def _kpm(c, sgn):
 
 
 def check_pole_ratio():
+    r"""The evidence for the record ``sec4-pole-ratio``: V is finite at a pole only on the vertical-rotation ratio.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     ok, n = True, 0
     for c in contexts():
         lam = sp.Rational(3, 7)
@@ -118,6 +166,14 @@ def _line_cases():
 
 
 def check_V_lines():
+    r"""The evidence for the record ``sec4-v-vertical-lines``: V for D/lambda on the vertical-rotation lines.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     cases = _line_cases()
 
     def worst(f):
@@ -131,6 +187,14 @@ def check_V_lines():
 # --- Lagrange top -----------------------------------------------------------------------
 
 def check_lt_integrals():
+    r"""The evidence for the record ``lt-integrals``: Lagrangian and integrals of the Lagrange top.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def printed(S):
         th, thd, phd, psd, I1, I3, mgl = (S[k] for k in ("th", "thd", "phd", "psd", "I1", "I3", "mgl"))
         w3 = psd + phd * sp.cos(th)
@@ -147,6 +211,14 @@ def check_lt_integrals():
 
 
 def check_lt_VLT():
+    r"""The evidence for the record ``lt-vlt``: effective potential of the Lagrange top.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def ref(S):
         L3, Lz, E = lt_integrals(S)
         return (2 / S["I1"] * (E - L3**2 / (2 * S["I3"])) - S["thd"] ** 2,)
@@ -160,6 +232,14 @@ def check_lt_VLT():
 
 
 def check_lt_a():
+    r"""The evidence for the record ``lt-a``: integrals of the vertical rotations.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def ref(S):
         L3, Lz, _ = lt_integrals(S)
         return (Lz, Lz)
@@ -180,6 +260,14 @@ def check_lt_a():
 
 
 def check_lt_b():
+    r"""The evidence for the record ``lt-b``: L3 = Lz = 0 gives phi_dot = 0.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def ref(S):
         return (0,)
 
@@ -193,6 +281,14 @@ def check_lt_b():
 
 
 def check_lt_c():
+    r"""The evidence for the record ``lt-c``: turning points of the spherical pendulum.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def ref(S):
         _, Lz, E = lt_integrals(S)
         return (E.subs({S["thd"]: 0, S["psd"]: -S["phd"] * sp.cos(S["th"])}),)
@@ -204,6 +300,14 @@ def check_lt_c():
 
 
 def check_lt_e():
+    r"""The evidence for the record ``lt-e``: turning points and precession rate of the Lagrange top.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     def ref(S):
         L3, Lz, E = lt_integrals(S)
         return (E.subs(S["thd"], 0), S["phd"])
@@ -217,6 +321,14 @@ def check_lt_e():
 
 
 def check_lt_kinds():
+    r"""The evidence for the record ``lt-e-kinds``: waves, cusps, loops.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     S = lt_symbols()
     L3, Lz, _ = lt_integrals(S)
     th = S["th"]
@@ -240,6 +352,14 @@ def _pole_contexts(theta):
 
 
 def check_list_a():
+    r"""The evidence for the record ``list-a-ratio``: D/lambda of the vertical rotations.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     res = []
     for th, sgn in ((sp.S.Zero, -1), (sp.pi, +1)):
         states = _pole_contexts(th)
@@ -252,23 +372,55 @@ def check_list_a():
 
 
 def check_list_b_g():
+    r"""The evidence for the record ``list-b-g``: kinetic coefficient g.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
                    lambda c: (c.I1 + c.m * c.R**2 * ((c.alpha - c.c) ** 2 + 1 - c.c**2)) / 2,
                    states=states_both0(), detail="against the theta_dot^2 coefficient of Kane's energy")
 
 
 def check_list_b_V():
+    r"""The evidence for the record ``list-b-v``: potential at D = lambda = 0.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=states_both0(),
                    detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
 
 
 def check_list_b_motions():
+    r"""The evidence for the record ``list-b-motions``: D = lambda = 0 motions.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: jellett_lam(c), lambda c: c.I1 * c.phd * c.s**2, states=states_D0(),
                    detail="with D = 0 (omega3 = 0, as d > 0) Jellett's integral is I1 phi_dot sin^2(theta): "
                           "lambda = 0 forces phi_dot = 0 or sin(theta) = 0")
 
 
 def check_list_d_phidot():
+    r"""The evidence for the record ``list-d-phidot``: phi_dot at D = 0.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.phd, lambda c: jellett_lam(c) / (c.I1 * c.s**2), states=states_D0(),
                    detail="phi_dot of states with omega3 = 0 against lambda/(I1 sin^2 theta)")
 
@@ -282,11 +434,27 @@ def _V_c(c, z, D, power):
 
 
 def check_list_c_V():
+    r"""The evidence for the record ``list-c-v``: potential at lambda = 0.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(V_ref, lambda c: _V_c(c, c.z, routh_D(c), 2), lambda c: _V_c(c, c.z, routh_D(c), 1),
                    states=states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
 
 
 def check_list_c_pole():
+    r"""The evidence for the record ``list-c-pole``: V(z, D, 0) is infinite at the poles.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     zz = sp.Symbol("z")
     ok, n = True, 0
     for c in contexts():
@@ -316,6 +484,14 @@ def _zs():
 
 
 def check_list_c_d2V():
+    r"""The evidence for the record ``list-c-d2v``: second derivative of V(z, D, 0).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     states = contexts()
     cases = []
     for c in states:
@@ -333,6 +509,14 @@ def check_list_c_d2V():
 
 
 def check_list_c_p_alpha():
+    r"""The evidence for the record ``list-c-p-alpha``: value of p at its local maximum.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     rng = random.Random(3)
     als = [sp.Rational(rng.randint(1, 999), 1000) for _ in range(20)]
     rp = max(X.residual(-(a**2 - 1) / (2 * a), _p(a, a)) for a in als)
@@ -343,6 +527,14 @@ def check_list_c_p_alpha():
 
 
 def check_list_c_p_claims():
+    r"""The evidence for the record ``list-c-p-claims``: p < 0 on (-1, 1), V(z, D, 0) convex.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     rng = random.Random(5)
     al = sp.Symbol("alpha", positive=True)
     ok = sp.simplify(sp.diff(_p(al), _z) - 3 * (_z**2 - (1 + al**2) / al * _z + 1)) == 0
@@ -364,6 +556,14 @@ def check_list_c_p_claims():
 
 
 def check_list_d_D():
+    r"""The evidence for the record ``list-d-d``: Routh's integral in case d).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: routh_D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
                    detail="squares against Routh's D = I3 omega3 sqrt(d) (harmless: both vanish iff omega3 = 0)")
 
@@ -374,12 +574,28 @@ def _V_d(c, z, lam, printed):
 
 
 def check_list_d_V():
+    r"""The evidence for the record ``list-d-v``: potential at D = 0.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(V_ref, lambda c: _V_d(c, c.z, jellett_lam(c), True), lambda c: _V_d(c, c.z, jellett_lam(c), False),
                    states=states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
                                                "(50 digits: the printed form contains theta = arccos z)")
 
 
 def check_list_d_d2V():
+    r"""The evidence for the record ``list-d-d2v``: second derivative of V(z, 0, lambda).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     cases = []
     for c in contexts():
         d2 = sp.diff(_V_d(c, _z, 1, False), _z, 2)
@@ -392,6 +608,14 @@ def check_list_d_d2V():
 
 
 def check_list_d_q_claims():
+    r"""The evidence for the record ``list-d-q-claims``: roots of q, convexity of V(z, 0, lambda).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     rng = random.Random(11)
     ok, n = True, 0
     for _ in range(25):
@@ -410,6 +634,14 @@ def check_list_d_q_claims():
 
 
 def check_list_f_phidot():
+    r"""The evidence for the record ``list-f-phidot``: phi_dot in terms of D and lambda.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     return compare(lambda c: c.phd,
                    lambda c: routh_D(c) / (c.I1 * c.s**2) * (jellett_lam(c) / routh_D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
                    detail="against the state's phi_dot, with D and lambda of the state")
@@ -426,6 +658,14 @@ def _h_cases():
 
 
 def check_list_f_hprime():
+    r"""The evidence for the record ``list-f-hprime``: derivative of h(z) = (alpha - z)/sqrt(d).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     cases = _h_cases()
 
     def f(sign):
@@ -436,6 +676,14 @@ def check_list_f_hprime():
 
 
 def check_list_f_hzero():
+    r"""The evidence for the record ``list-f-hzero``: h' has no zero in (-1, 1).
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     ok = True
     for c in contexts():
         root = sp.solve(1 + c.beta - c.beta * c.alpha * _z, _z)[0]
@@ -444,7 +692,16 @@ def check_list_f_hzero():
 
 
 def check_list_f_cusps():
-    """At a latitude with phi_dot = 0 = theta_dot (lambda = -h(z_c) D), is V increasing in theta?"""
+    r"""At a latitude with phi_dot = 0 = theta_dot (lambda = -h(z_c) D), is V increasing in theta?
+
+    Used by the record ``list-f-ii-cusps``.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     signs = []
     for c in contexts():
         for zc in (c.z, -c.z / 2 + sp.Rational(1, 5)):
@@ -462,6 +719,14 @@ def check_list_f_cusps():
 
 
 def check_list_f_iii():
+    r"""The evidence for the record ``list-f-iii-sign``: sign of phi_dot at the turning latitudes.
+
+    Returns
+    -------
+    Evidence
+        The residuals of the printed (and corrected) formula against the reference, or the
+        truth of the claim, with the number of cases checked.
+    """
     ok_sym = True
     for c in contexts():
         D, lam = routh_D(c), jellett_lam(c)

@@ -13,25 +13,84 @@ from .evaluation import Ctx, Evidence, contexts, cross, dot, energy_at
 
 # =========================================================================== helpers
 def oxa_dot(c: Ctx) -> sp.Matrix:
-    r""":math:`\frac{d}{dt}(\omega\times a)`."""
+    r"""Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+    """
     return cross(c.omega_dot, c.a) + cross(c.omega, c.a_dot)
 
 
 def jellett_lam(c: Ctx) -> sp.Expr:
-    """Jellett's integral, coordinate form (conserved: see record sec3-jellett)."""
+    r""":math:`\lambda = I_1\dot\varphi\sin^2\theta - (\alpha - \cos\theta)I_3\omega_3`.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        λ [kg m²/s], exact.
+    """
     return c.I1 * c.phd * c.s**2 - (c.alpha - c.c) * c.I3 * c.w3
 
 
 def routh_D(c: Ctx) -> sp.Expr:
+    r"""Routh's integral :math:`D = I_3\omega_3\sqrt{d(\cos\theta)}` at the state.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        D [kg m²/s], exact.
+    """
     return c.I3 * c.w3 * sp.sqrt(c.d)
 
 
 def d_of_z(c: Ctx, z):
+    r""":math:`d(z) = \gamma + \beta(\alpha - z)^2 + \beta\gamma(1 - z^2)`, exact.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`); only its parameters are used.
+    z : sympy.Expr
+        :math:`\cos\theta` (a number or a symbol).
+
+    Returns
+    -------
+    sympy.Expr
+    """
     return c.gamma + c.beta * (c.alpha - z) ** 2 + c.beta * c.gamma * (1 - z**2)
 
 
 def V_sepeq(c: Ctx, z, D, lam):
-    """The paper's V(z, D, lambda), equation (sepeq), as printed."""
+    r"""The paper's V(z, D, lambda), equation (sepeq), as printed.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`); only its parameters are used.
+    z : sympy.Expr
+        :math:`\cos\theta` (a number or a symbol).
+    D, lam : sympy.Expr
+        Routh's and Jellett's integrals.
+
+    Returns
+    -------
+    sympy.Expr
+        V [J].
+    """
     d = d_of_z(c, z)
     M = lam * sp.sqrt(d) + (c.alpha - z) * D
     b, gm = c.beta, c.gamma
@@ -41,16 +100,52 @@ def V_sepeq(c: Ctx, z, D, lam):
 
 
 def g_sepeq(c: Ctx, z):
+    r"""The paper's :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma]`, equation (sepeq).
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`); only its parameters are used.
+    z : sympy.Expr
+        :math:`\cos\theta` (a number or a symbol).
+
+    Returns
+    -------
+    sympy.Expr
+        g [kg m²].
+    """
     return sp.Rational(1, 2) * c.I3 * (c.beta * ((c.alpha - z) ** 2 + 1 - z**2) + c.gamma)
 
 
 def V_ref(c: Ctx) -> sp.Expr:
-    """V at the state: Kane's energy with theta_dot = 0."""
+    r"""V at the state: Kane's energy with theta_dot = 0.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        [J], exact.
+    """
     return energy_at(c.params, c.theta, 0, c.phd, c.w3)
 
 
 def g_ref(c: Ctx) -> sp.Expr:
-    """g at the state: coefficient of theta_dot^2 in Kane's energy."""
+    r"""g at the state: coefficient of theta_dot^2 in Kane's energy.
+
+    Parameters
+    ----------
+    c : Ctx
+        An exact state (:func:`ttlib.errata.evaluation.contexts`).
+
+    Returns
+    -------
+    sympy.Expr
+        [kg m²], exact.
+    """
     return energy_at(c.params, c.theta, 1, c.phd, c.w3) - V_ref(c)
 
 
@@ -63,16 +158,38 @@ def _with_rates(c: Ctx, phd, w3) -> Ctx:
 
 
 def states_lambda0() -> tuple[Ctx, ...]:
-    """States with lambda = 0 (phi_dot from Jellett's integral)."""
+    r"""States with lambda = 0 (phi_dot from Jellett's integral).
+
+    Returns
+    -------
+    tuple of Ctx
+        Copies of :func:`ttlib.errata.evaluation.contexts` with other rates (no new
+        accelerations: for energy-type checks only).
+    """
     return tuple(_with_rates(c, (c.alpha - c.c) * c.I3 * c.w3 / (c.I1 * c.s**2), c.w3) for c in contexts())
 
 
 def states_D0() -> tuple[Ctx, ...]:
-    """States with D = 0 (omega_3 = 0)."""
+    r"""States with D = 0 (omega_3 = 0).
+
+    Returns
+    -------
+    tuple of Ctx
+        Copies of :func:`ttlib.errata.evaluation.contexts` with other rates (no new
+        accelerations: for energy-type checks only).
+    """
     return tuple(_with_rates(c, c.phd, 0) for c in contexts())
 
 
 def states_both0() -> tuple[Ctx, ...]:
+    r"""States with D = lambda = 0 (phi_dot = omega_3 = 0).
+
+    Returns
+    -------
+    tuple of Ctx
+        Copies of :func:`ttlib.errata.evaluation.contexts` with other rates (no new
+        accelerations: for energy-type checks only).
+    """
     return tuple(_with_rates(c, 0, 0) for c in contexts())
 
 
@@ -97,6 +214,19 @@ def _sliding_data() -> tuple[dict, ...]:
 
 
 def compare_sliding(printed, corrected=None, detail=""):
+    r"""The energy rate of the sliding top as printed (and corrected) against the rate from the random sliding data.
+
+    Parameters
+    ----------
+    printed, corrected : callable
+        ``f(s)`` of one sliding data set (a dict with the state ``"c"``, ``"F"``, ``"vA"``, ...).
+    detail : str
+        What was computed.
+
+    Returns
+    -------
+    Evidence
+    """
     data = _sliding_data()
     rp = max(X.residual(printed(s), s["Edot"]) for s in data)
     rc = None if corrected is None else max(X.residual(corrected(s), s["Edot"]) for s in data)
@@ -106,6 +236,13 @@ def compare_sliding(printed, corrected=None, detail=""):
 # --------------------------------------------------------------------------- Lagrange top
 @lru_cache(maxsize=None)
 def lt_symbols():
+    r"""The symbols and the Lagrangian of the Lagrange top (cached).
+
+    Returns
+    -------
+    dict
+        ``th, thd, phd, psd, I1, I3, mgl`` (sympy symbols) and ``Lag``.
+    """
     th, thd, phd, psd = sp.symbols("theta theta_dot phi_dot psi_dot", real=True)
     I1, I3, mgl = sp.symbols("I_1 I_3 mgl", positive=True)
     Lag = (sp.Rational(1, 2) * I1 * (thd**2 + phd**2 * sp.sin(th) ** 2)
@@ -133,6 +270,21 @@ def _lt_states(n: int = 6, poles: bool = False) -> tuple[dict, ...]:
 
 
 def lt_compare(reference, printed, corrected=None, poles=False, detail=""):
+    r"""A formula of the Lagrange top as printed (and corrected) against a reference from its Lagrangian, at exact states.
+
+    Parameters
+    ----------
+    reference, printed, corrected : sympy.Expr
+        In the symbols of :func:`lt_symbols`.
+    poles : bool
+        Use states near the poles.
+    detail : str
+        What was computed.
+
+    Returns
+    -------
+    Evidence
+    """
     states = _lt_states(poles=poles)
     S = lt_symbols()
 
@@ -144,7 +296,17 @@ def lt_compare(reference, printed, corrected=None, poles=False, detail=""):
 
 
 def lt_integrals(S):
-    """L3 = dL/dpsi_dot, Lz = dL/dphi_dot, E = sum qdot dL/dqdot - L (Noether / Legendre)."""
+    r""":math:`L_3 = \partial L/\partial\dot\psi`, :math:`L_z = \partial L/\partial\dot\varphi`, :math:`E = \sum\dot q\,\partial L/\partial\dot q - L` (Noether / Legendre).
+
+    Parameters
+    ----------
+    S : dict
+        :func:`lt_symbols`.
+
+    Returns
+    -------
+    L3, Lz, E : sympy.Expr
+    """
     Lag = S["Lag"]
     L3 = sp.diff(Lag, S["psd"])
     Lz = sp.diff(Lag, S["phd"])
