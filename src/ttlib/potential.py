@@ -106,8 +106,8 @@ def g_core(top: "TippeTop", z):
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta`, not checked.
 
@@ -127,8 +127,8 @@ def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta` in [-1, 1], any shape.
 
@@ -160,12 +160,12 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta`, in [-1, 1].
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
@@ -205,8 +205,8 @@ def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z, s2 : ndarray
         :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
     D, lam : ndarray
@@ -239,12 +239,12 @@ def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> 
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     theta : array_like
         Inclination [rad] in [0, π].
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
@@ -281,8 +281,8 @@ def vertical_ratio(top: "TippeTop", pole: int) -> float:
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     pole : {+1, -1}
         +1 for θ = 0, −1 for θ = π.
 
@@ -320,8 +320,8 @@ def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDA
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1), any shape.
 
@@ -476,12 +476,12 @@ def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayL
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     theta : array_like (complex)
         Inclination [rad], real part in (0, π); not checked.
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
@@ -499,12 +499,12 @@ def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     theta : array_like
         Inclination [rad] in (0, π); not checked.
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
@@ -533,8 +533,8 @@ def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta` in [-1, 1].
 
@@ -565,12 +565,12 @@ def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArra
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1).
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
@@ -598,12 +598,12 @@ def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDAr
 
     Parameters
     ----------
-        top : TippeTop
-            The top's parameters.
+    top : TippeTop
+        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1).
-        D, lam : array_like
-            Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
 
     Returns
     -------
