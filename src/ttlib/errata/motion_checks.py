@@ -19,8 +19,6 @@ def check_intro_jellett():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(jellett_lam, lambda c: -dot(c.L, c.a), lambda c: -dot(c.L, c.a) / c.R,
                    detail="-L.a and -L.a/R against I1 phi_dot sin^2(theta) - (alpha - cos theta) I3 omega3")
@@ -32,8 +30,6 @@ def check_intro_energy_rate():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare_sliding(lambda s: dot(s["vA"], s["Ff"]),
                             detail="dE/dt = m v_CM.dv_CM/dt + omega.dL/dt + m g v_CM.zhat with "
@@ -46,8 +42,6 @@ def check_omega_ref():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     ref = lambda c: (cross(c.e1, c.e1_dot) + cross(c.e2, c.e2_dot) + cross(c.e3, c.e3_dot)) / 2  # noqa: E731
     return compare(ref, lambda c: -c.phd * c.s * c.e1 + c.thd * c.e2 + c.phd * c.c * c.e3,
@@ -64,8 +58,6 @@ def check_omega():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: (c.omega, c.omega),
                    lambda c: (_omega_ref(c) + c.psd * c.e3,
@@ -79,8 +71,6 @@ def check_frame_derivatives():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         w = _omega_ref(c)
@@ -101,8 +91,6 @@ def check_inertia_inverse():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.Imat.inv(),
                    lambda c: (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1,
@@ -115,8 +103,6 @@ def check_newton_euler():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.L_dot, lambda c: cross(c.a, c.m * c.vC_dot + c.m * c.g * c.zhat),
                    detail="with F defined by (TTnewton), F = m dv_CM/dt + m g zhat, "
@@ -129,8 +115,6 @@ def check_axis_equation():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         Iinv = (sp.eye(3) - (c.I3 - c.I1) / c.I3 * _P3(c)) / c.I1
@@ -146,8 +130,6 @@ def check_vertical_constraint():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         oxad = oxa_dot(c)
@@ -165,8 +147,6 @@ def check_contact_velocity():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         vA = c.vC + cross(c.omega, c.a)
@@ -183,8 +163,6 @@ def check_normal_force():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: dot(c.zhat, c.F), lambda c: c.m * c.g - c.m * dot(c.zhat, oxa_dot(c)),
                    detail="against the vertical component of F = m dv_CM/dt + m g zhat")
@@ -196,8 +174,6 @@ def check_submanifold():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         oxad = oxa_dot(c)
@@ -217,8 +193,6 @@ def check_prop1():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         oxad = oxa_dot(c)
@@ -236,8 +210,6 @@ def check_frame_components():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: (c.zhat, c.a, c.omega),
                    lambda c: (-c.s * c.e1 + c.c * c.e3, c.R * (c.s * c.e1 + (c.alpha - c.c) * c.e3),
@@ -407,8 +379,6 @@ def check_routh():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: 0, lambda c: 2 * c.w3d * c.d + c.w3 * _d_dot(c),
                    detail="d/dt of I3 omega3 sqrt(d) along Kane's motions, times 2 sqrt(d)/I3")
@@ -420,8 +390,6 @@ def check_jellett():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def dlam(c):
         return (c.I1 * (c.phdd * c.s**2 + 2 * c.phd * c.s * c.c * c.thd)
@@ -446,8 +414,6 @@ def check_energy():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.E, _E_paper, detail="against Kane's T + m g z_C (RigidBody.kinetic_energy)")
 
@@ -463,8 +429,6 @@ def check_prop2_D():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: ((c.I3 * c.w3) ** 2 * c.d,) * 2,
                    lambda c: (dot(c.omega, c.e3) ** 2 * _D2_bracket(c, dot(c.zhat, c.e3)),
@@ -479,8 +443,6 @@ def check_prop2_E():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: (c.E, c.E),
                    lambda c: (c.m * dot(c.vC, c.vC) / 2 + dot(c.omega, c.L) / 2 + c.m * c.g * c.s_z[0],
@@ -494,8 +456,6 @@ def check_proof_adot():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.a_dot, lambda c: c.alpha * c.e3_dot - c.R * sp.zeros(3, 1),
                    lambda c: c.R * (c.alpha * c.e3_dot - sp.zeros(3, 1)),
@@ -508,8 +468,6 @@ def check_proof_omega_inverse():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.omega,
                    lambda c: (sp.eye(3) + (c.I3 - c.I1) / c.I3 * _P3(c)) * c.L / c.I1,
@@ -523,8 +481,6 @@ def check_omega_dot_L():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: dot(c.omega, c.L_dot), lambda c: dot(c.omega_dot, c.L),
                    detail="both sides along Kane's motions")
@@ -536,8 +492,6 @@ def check_proof_energy_rate():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def chain(sign):
         def f(s):
@@ -557,8 +511,6 @@ def check_routh_Ddot():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         z = dot(c.zhat, c.e3)
@@ -581,8 +533,6 @@ def check_deriverouth():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(c):
         z = dot(c.zhat, c.e3)
@@ -600,8 +550,6 @@ def check_e1():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.e1, lambda c: (c.e3 * dot(c.zhat, c.e3) - c.zhat) / sp.sqrt(1 - dot(c.zhat, c.e3) ** 2),
                    detail="against the frame vector e1")

@@ -34,8 +34,6 @@ def check_atlas_surface_precessions():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import atlas, separation
@@ -63,8 +61,6 @@ def check_atlas_lines_e_h():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import atlas
@@ -94,8 +90,6 @@ def check_atlas_above():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import atlas
@@ -121,8 +115,6 @@ def check_atlas_f_g():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import atlas
@@ -148,8 +140,6 @@ def check_list_f_iii_loops():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import atlas
@@ -177,8 +167,6 @@ def check_final_stationary():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     import numpy as np
     from .. import friction, special, stability

@@ -21,8 +21,6 @@ def check_phidot():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.phd, lambda c: (jellett_lam(c) + (c.alpha - c.c) * c.I3 * c.w3) / (c.I1 * c.s**2),
                    detail="phi_dot from Jellett's integral against the state's phi_dot")
@@ -34,8 +32,6 @@ def check_separation():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.E, lambda c: g_sepeq(c, c.z) * c.thd**2 + V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="g theta_dot^2 + V(z, D, lambda) (printed g, V) against Kane's energy")
@@ -47,8 +43,6 @@ def check_sepeq_g():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(g_ref, lambda c: g_sepeq(c, c.z), detail="against the theta_dot^2 coefficient of Kane's energy")
 
@@ -59,8 +53,6 @@ def check_sepeq_V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(V_ref, lambda c: V_sepeq(c, c.z, routh_D(c), jellett_lam(c)),
                    detail="against Kane's energy at theta_dot = 0, with D and lambda of the state")
@@ -72,8 +64,6 @@ def check_d_g_positive():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     rng = random.Random(7)
     zz = sp.Symbol("z")
@@ -103,8 +93,6 @@ def check_pole_ratio():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     ok, n = True, 0
     for c in contexts():
@@ -171,8 +159,6 @@ def check_V_lines():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     cases = _line_cases()
 
@@ -192,8 +178,6 @@ def check_lt_integrals():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def printed(S):
         th, thd, phd, psd, I1, I3, mgl = (S[k] for k in ("th", "thd", "phd", "psd", "I1", "I3", "mgl"))
@@ -216,8 +200,6 @@ def check_lt_VLT():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def ref(S):
         L3, Lz, E = lt_integrals(S)
@@ -237,8 +219,6 @@ def check_lt_a():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def ref(S):
         L3, Lz, _ = lt_integrals(S)
@@ -265,8 +245,6 @@ def check_lt_b():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def ref(S):
         return (0,)
@@ -286,8 +264,6 @@ def check_lt_c():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def ref(S):
         _, Lz, E = lt_integrals(S)
@@ -305,8 +281,6 @@ def check_lt_e():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     def ref(S):
         L3, Lz, E = lt_integrals(S)
@@ -326,8 +300,6 @@ def check_lt_kinds():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     S = lt_symbols()
     L3, Lz, _ = lt_integrals(S)
@@ -357,8 +329,6 @@ def check_list_a():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     res = []
     for th, sgn in ((sp.S.Zero, -1), (sp.pi, +1)):
@@ -377,8 +347,6 @@ def check_list_b_g():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(g_ref, lambda c: (c.I1 + (c.alpha - c.c) ** 2 + 1 - c.c**2) / 2,
                    lambda c: (c.I1 + c.m * c.R**2 * ((c.alpha - c.c) ** 2 + 1 - c.c**2)) / 2,
@@ -391,8 +359,6 @@ def check_list_b_V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(V_ref, lambda c: c.m * c.g * c.R * (1 - c.alpha * c.z), states=states_both0(),
                    detail="against Kane's energy at theta_dot = phi_dot = omega3 = 0")
@@ -404,8 +370,6 @@ def check_list_b_motions():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: jellett_lam(c), lambda c: c.I1 * c.phd * c.s**2, states=states_D0(),
                    detail="with D = 0 (omega3 = 0, as d > 0) Jellett's integral is I1 phi_dot sin^2(theta): "
@@ -418,8 +382,6 @@ def check_list_d_phidot():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.phd, lambda c: jellett_lam(c) / (c.I1 * c.s**2), states=states_D0(),
                    detail="phi_dot of states with omega3 = 0 against lambda/(I1 sin^2 theta)")
@@ -439,8 +401,6 @@ def check_list_c_V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(V_ref, lambda c: _V_c(c, c.z, routh_D(c), 2), lambda c: _V_c(c, c.z, routh_D(c), 1),
                    states=states_lambda0(), detail="against Kane's energy at theta_dot = 0, lambda = 0")
@@ -452,8 +412,6 @@ def check_list_c_pole():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     zz = sp.Symbol("z")
     ok, n = True, 0
@@ -489,8 +447,6 @@ def check_list_c_d2V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     states = contexts()
     cases = []
@@ -514,8 +470,6 @@ def check_list_c_p_alpha():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     rng = random.Random(3)
     als = [sp.Rational(rng.randint(1, 999), 1000) for _ in range(20)]
@@ -532,8 +486,6 @@ def check_list_c_p_claims():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     rng = random.Random(5)
     al = sp.Symbol("alpha", positive=True)
@@ -561,8 +513,6 @@ def check_list_d_D():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: routh_D(c) ** 2, lambda c: c.w3**2 * c.d, lambda c: (c.I3 * c.w3) ** 2 * c.d,
                    detail="squares against Routh's D = I3 omega3 sqrt(d) (harmless: both vanish iff omega3 = 0)")
@@ -579,8 +529,6 @@ def check_list_d_V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(V_ref, lambda c: _V_d(c, c.z, jellett_lam(c), True), lambda c: _V_d(c, c.z, jellett_lam(c), False),
                    states=states_D0(), detail="against Kane's energy at theta_dot = 0, omega3 = 0 "
@@ -593,8 +541,6 @@ def check_list_d_d2V():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     cases = []
     for c in contexts():
@@ -613,8 +559,6 @@ def check_list_d_q_claims():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     rng = random.Random(11)
     ok, n = True, 0
@@ -639,8 +583,6 @@ def check_list_f_phidot():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     return compare(lambda c: c.phd,
                    lambda c: routh_D(c) / (c.I1 * c.s**2) * (jellett_lam(c) / routh_D(c) + (c.alpha - c.c) / sp.sqrt(c.d)),
@@ -663,8 +605,6 @@ def check_list_f_hprime():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     cases = _h_cases()
 
@@ -681,8 +621,6 @@ def check_list_f_hzero():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     ok = True
     for c in contexts():
@@ -699,8 +637,6 @@ def check_list_f_cusps():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     signs = []
     for c in contexts():
@@ -724,8 +660,6 @@ def check_list_f_iii():
     Returns
     -------
     Evidence
-        The residuals of the printed (and corrected) formula against the reference, or the
-        truth of the claim, with the number of cases checked.
     """
     ok_sym = True
     for c in contexts():
