@@ -15,7 +15,8 @@ The package, one subject per module:
 * :mod:`ttlib.errata.states` — helpers shared by the exact checks;
 * :mod:`ttlib.errata.motion_checks` — exact checks of sections 1–3 of the paper;
 * :mod:`ttlib.errata.separation_checks` — exact checks of section 4 and of the
-  Lagrange top (polynomial claims by exact sympy arithmetic);
+  special motions (polynomial claims by exact sympy arithmetic);
+* :mod:`ttlib.errata.lagrange_checks` — exact checks of the statements on the Lagrange top;
 * :mod:`ttlib.errata.numeric_claims` — claims about the whole admissible set,
   decided numerically with :mod:`ttlib.atlas` and simulations.
 

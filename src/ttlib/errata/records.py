@@ -75,6 +75,14 @@ from .separation_checks import (  # noqa: F401 - the checks of the records
     check_list_f_hzero,
     check_list_f_iii,
     check_list_f_phidot,
+    check_phidot,
+    check_pole_ratio,
+    check_separation,
+    check_sepeq_g,
+    check_sepeq_V,
+    check_V_lines,
+)
+from .lagrange_checks import (  # noqa: F401 - the checks of the records
     check_lt_a,
     check_lt_b,
     check_lt_c,
@@ -82,12 +90,6 @@ from .separation_checks import (  # noqa: F401 - the checks of the records
     check_lt_integrals,
     check_lt_kinds,
     check_lt_VLT,
-    check_phidot,
-    check_pole_ratio,
-    check_separation,
-    check_sepeq_g,
-    check_sepeq_V,
-    check_V_lines,
 )
 from .numeric_claims import (  # noqa: F401 - the checks of the records
     check_atlas_above,
