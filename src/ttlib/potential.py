@@ -107,7 +107,6 @@ def g_core(top: "TippeTop", z):
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta`, not checked.
 
@@ -128,7 +127,6 @@ def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta` in [-1, 1], any shape.
 
@@ -161,7 +159,6 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta`, in [-1, 1].
     D, lam : array_like
@@ -206,7 +203,6 @@ def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z, s2 : ndarray
         :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
     D, lam : ndarray
@@ -240,7 +236,6 @@ def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> 
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     theta : array_like
         Inclination [rad] in [0, π].
     D, lam : array_like
@@ -282,7 +277,6 @@ def vertical_ratio(top: "TippeTop", pole: int) -> float:
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     pole : {+1, -1}
         +1 for θ = 0, −1 for θ = π.
 
@@ -321,7 +315,6 @@ def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDA
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1), any shape.
 
@@ -477,7 +470,6 @@ def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayL
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     theta : array_like (complex)
         Inclination [rad], real part in (0, π); not checked.
     D, lam : array_like
@@ -500,7 +492,6 @@ def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     theta : array_like
         Inclination [rad] in (0, π); not checked.
     D, lam : array_like
@@ -534,7 +525,6 @@ def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta` in [-1, 1].
 
@@ -566,7 +556,6 @@ def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArra
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1).
     D, lam : array_like
@@ -599,7 +588,6 @@ def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDAr
     Parameters
     ----------
     top : TippeTop
-        The top's parameters.
     z : array_like
         :math:`\cos\theta` in (-1, 1).
     D, lam : array_like
