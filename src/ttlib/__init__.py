@@ -12,11 +12,13 @@ equations   vector and coordinate equations of the rolling top, contact force
 integrals   Routh's D, Jellett's lambda, the energy E
 simulation  rolling trajectories (:func:`simulate`, :class:`Trajectory`)
 sliding     the rolling and sliding top with friction
-separation  the separation equation: g, V, turning points, periods, motion by quadrature
+validation  the argument checks (finite, z, pole, sign, mu, angle), written once
+potential   the effective potential: g, V, its coefficients and N form, dV/dtheta, h, d2V/dz2
+separation  quadratures of the separation equation: turning points, periods, motion (a package)
 special     special motions (vertical rotations, precessions, pendulum types)
-lagrange    the Lagrange top and its exact elliptic solution
+lagrange    the Lagrange top and its exact elliptic solution (a package)
 limits      the limits in which the rolling top becomes a Lagrange top
-atlas       the phase-space atlas: minimal surface, special curves, cusp surface, classification
+atlas       the phase-space atlas: minimal surface, special curves, cusp surface, classification (a package)
 gallery     the paper's letters as real, simulated motions
 friction    normal force and the friction cone along rolling motions
 stability   stationary rolling motions and their stability
@@ -27,6 +29,7 @@ kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
 errata      every formula of the paper with its computed verdict (a package: records, exact checks, numeric claims)
 drawing     figures of the top itself
+presentation  book-only presentation (MyST tables); the top floor, imported by no module
 """
 from .kinematics import euler_to_vector, vector_to_euler
 from .simulation import Trajectory
