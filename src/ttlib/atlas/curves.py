@@ -20,7 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
 __all__ = [
-    "pole_curvature", "pole_threshold", "VerticalRotations", "vertical_rotations", "CuspSurface",
+    "pole_coefficient", "pole_curvature", "pole_threshold", "VerticalRotations", "vertical_rotations", "CuspSurface",
     "cusp_surface", "Curve", "special_curves",
 ]
 
@@ -58,11 +58,32 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
     r = P.vertical_ratio(top, pole)
     if not np.isfinite(r):
         raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
-    return pole * top.alpha * top.mgR + lam**2 * _pole_K(top, pole)
+    return pole * top.alpha * top.mgR + lam**2 * pole_coefficient(top, pole)
 
 
 @lru_cache(maxsize=64)
-def _pole_K(top: "TippeTop", pole: int) -> float:
+def pole_coefficient(top: "TippeTop", pole: int) -> float:
+    r"""The coefficient :math:`K_\pm` of :math:`\lambda^2` in :math:`V''(\text{pole})` on the vertical-rotation line (cached).
+
+    :math:`K_\pm = \partial^2_\theta[V(\cdot, r_\pm, 1) - U]` at the pole, by two Richardson
+    steps on :math:`V'(\theta)/(\theta - \theta_{\rm pole})` (see :func:`pole_curvature`).
+
+    Parameters
+    ----------
+    top : TippeTop
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+
+    Returns
+    -------
+    float
+        :math:`K_\pm` [1/(kg m² rad²)].
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not ±1.
+    """
     r = P.vertical_ratio(top, pole)
     th0 = 0.0 if pole == 1 else np.pi
 
@@ -106,7 +127,7 @@ def pole_threshold(top: "TippeTop", pole: int) -> float:
     >>> bool(abs(pole_curvature(top, -1, lc)) < 1e-9 * top.mgR)   # V'' changes sign there
     True
     """
-    K = _pole_K(top, pole)
+    K = pole_coefficient(top, pole)
     grav = pole * top.alpha * top.mgR
     if grav >= 0 and K >= 0:
         return 0.0
