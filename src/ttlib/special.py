@@ -17,19 +17,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .separation import vertical_ratio
+from .validation import check_angle, check_pole
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
 __all__ = ["vertical_rotation", "precession_omega3", "precession_phi_dot", "precession_state",
            "spherical_pendulum_state", "lambda_zero_state", "planar_pendulum_state", "vertical_ratio"]
-
-
-def _angle(name: str, theta: float, open_interval: bool = True) -> float:
-    theta = float(theta)
-    if not np.isfinite(theta) or not (0.0 < theta < np.pi if open_interval else 0.0 <= theta <= np.pi):
-        raise ValueError(f"{name} must lie strictly between 0 and pi, got {theta!r}")
-    return theta
 
 
 def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
@@ -68,8 +62,7 @@ def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
     >>> bool(np.isclose(D / lam, -np.sqrt(routh_d(top, -1.0)) / (top.alpha + 1.0)))
     True
     """
-    if pole not in (1, -1):
-        raise ValueError(f"pole must be +1 (theta = 0) or -1 (theta = pi), got {pole!r}")
+    pole = check_pole(pole)
     omega3 = float(omega3)
     if not np.isfinite(omega3):
         raise ValueError("omega3 must be finite")
@@ -134,7 +127,7 @@ def precession_omega3(top: "TippeTop", theta0: float, phi_dot: float) -> float:
     >>> abs(float(euler_rhs(top, 0.0, [1.2, 0, 0, 0, 5.0, w3])[3])) < 1e-10
     True
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     phi_dot = float(phi_dot)
     if not np.isfinite(phi_dot) or phi_dot == 0.0:
         raise ValueError("phi_dot must be finite and nonzero (with phi_dot = 0 gravity cannot be balanced)")
@@ -192,7 +185,7 @@ def precession_phi_dot(top: "TippeTop", theta0: float, omega3: float) -> tuple[f
     >>> [round(precession_omega3(top, 0.5, r), 9) for r in (slow, fast)]
     [150.0, 150.0]
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     omega3 = float(omega3)
     if not np.isfinite(omega3):
         raise ValueError("omega3 must be finite")
@@ -277,7 +270,7 @@ def spherical_pendulum_state(top: "TippeTop", theta0: float, theta_dot: float, p
     >>> float(D), bool(lam > 0)
     (0.0, True)
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), float(phi_dot), 0.0])
 
 
@@ -316,7 +309,7 @@ def lambda_zero_state(top: "TippeTop", theta0: float, theta_dot: float, omega3: 
     >>> abs(float(lam)) < 1e-18
     True
     """
-    theta0 = _angle("theta0", theta0)
+    theta0 = check_angle("theta0", theta0)
     phid = (top.alpha - np.cos(theta0)) * top.I3 * float(omega3) / (top.I1 * np.sin(theta0) ** 2)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), phid, float(omega3)])
 
@@ -343,8 +336,7 @@ def planar_pendulum_state(top: "TippeTop", theta0: float, theta_dot: float) -> N
     Raises
     ------
     ValueError
-        If ``theta0`` is not finite or lies outside [0, π] (the message says
-        "strictly between 0 and pi", but the poles are accepted).
+        If ``theta0`` is not a finite real number in [0, π].
 
     Examples
     --------
@@ -354,6 +346,6 @@ def planar_pendulum_state(top: "TippeTop", theta0: float, theta_dot: float) -> N
     >>> [float(x) for x in integrals(top, y[0], y[3], y[4], y[5])[:2]]
     [0.0, 0.0]
     """
-    theta0 = _angle("theta0", theta0, open_interval=False)
+    theta0 = check_angle("theta0", theta0, open_interval=False)
     return np.array([theta0, 0.0, 0.0, float(theta_dot), 0.0, 0.0])
 

@@ -1,0 +1,623 @@
+r"""The effective potential of the rolling top: :math:`E = g(z)\dot\theta^2 + V(z, D, \lambda)`.
+
+With :math:`z = \cos\theta`, eliminate :math:`\dot\varphi` with Jellett's integral
+and :math:`\omega_3` with Routh's:
+
+.. math::
+
+   \omega_3 = \frac{D}{I_3\sqrt{d(z)}},\qquad
+   \dot\varphi = \frac{N}{I_1(1-z^2)},\quad N = \lambda + (\alpha - z)I_3\omega_3 ,
+
+and the energy becomes
+
+.. math::
+
+   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]
+         = \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
+   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}
+      + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
+
+These are derived in :func:`ttlib.symbolic.separation` and checked against it
+in the tests.  At the poles :math:`z = \pm 1` the first bracket term is
+infinite unless :math:`N(\pm1) = 0`, i.e. unless
+:math:`D/\lambda = -\sqrt{d(\pm 1)}/(\alpha\mp 1)` (a vertical rotation is
+possible); there :math:`V(\pm1) = mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))`.
+
+This module holds the formulas of g and V (and of its coefficients and
+derivatives); the quadratures over V are in :mod:`ttlib.separation`, the
+phase-space atlas built on it in :mod:`ttlib.atlas`.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .integrals import routh_d
+from .validation import check_finite, check_pole, check_z
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .top import TippeTop
+
+__all__ = [
+    "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "THETA_GRID", "RATIO_TOL",
+    "V_theta_complex", "dV_dtheta", "h_ratio", "dV_dz", "d2V_dz2", "ATLAS_GRID", "GRIDS", "theta_grid",
+    "g_core", "V_core", "n_form", "V_from_n_form", "quadratic_coefficients", "grid_coefficients",
+    "V_on_grid",
+]
+
+
+#: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
+RATIO_TOL = 1e-12
+
+
+def theta_grid(near_start: float, near_stop: float, n_near: int, n_mid: int) -> NDArray:
+    r"""A θ grid [rad] for bracketing: uniform in the interior, geometric towards both poles.
+
+    ``n_near`` geometric points on :math:`[\theta_a, \theta_b]` =
+    [``near_start``, ``near_stop``] and their mirror images :math:`\pi - \theta`, and
+    ``n_mid`` uniform points on :math:`[\theta_b, \pi - \theta_b]`; sorted, without
+    duplicates and without the poles themselves.
+
+    Parameters
+    ----------
+    near_start, near_stop : float
+        [rad], :math:`0 < \theta_a < \theta_b < \pi/2`.
+    n_near, n_mid : int
+        Numbers of points.
+
+    Returns
+    -------
+    ndarray, shape (2 n_near + n_mid - 2,)
+        Increasing, in (0, π).
+
+    Raises
+    ------
+    ValueError
+        If the bounds are not ordered as above.
+
+    Examples
+    --------
+    >>> g = theta_grid(1e-6, 0.05, 24, 73)
+    >>> g.size, bool(g[0] == 1e-6), bool(np.all(np.diff(g) > 0))
+    (119, True, True)
+    """
+    if not 0.0 < near_start < near_stop < np.pi / 2:
+        raise ValueError("theta_grid needs 0 < near_start < near_stop < pi/2")
+    near = np.geomspace(near_start, near_stop, n_near)
+    mid = np.linspace(near_stop, np.pi - near_stop, n_mid)
+    return np.unique(np.concatenate([near, mid, np.pi - near]))
+
+
+#: The θ grid used to bracket minima and turning points (rad), :mod:`ttlib.separation`.
+THETA_GRID: NDArray = theta_grid(1e-9, 0.02, 40, 241)
+
+#: The coarser θ grid (rad) on which :mod:`ttlib.atlas` brackets the minima of V before polishing.
+ATLAS_GRID: NDArray = theta_grid(1e-6, 0.05, 24, 73)
+
+#: the grids of :func:`grid_coefficients`, by name
+GRIDS: dict[str, NDArray] = {"separation": THETA_GRID, "atlas": ATLAS_GRID}
+
+
+def g_core(top: "TippeTop", z):
+    r""":math:`g(z)` of :func:`g_coeff` without validation, in the floating type of ``z`` (also ``numpy.longdouble``).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta`, not checked.
+
+    Returns
+    -------
+    ndarray
+        :math:`g(z)` [kg m²], the shape of ``z``.
+    """
+    return 0.5 * top.I3 * (top.beta * ((top.alpha - z) ** 2 + 1.0 - z**2) + top.gamma)
+
+
+def g_coeff(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r"""The coefficient :math:`g(z)` of :math:`\dot\theta^2` in the energy [kg m²], vectorised.
+
+    :math:`g(z) = \tfrac12 I_3[\beta((\alpha-z)^2 + 1 - z^2) + \gamma] > 0`.
+    (Named ``g_coeff`` because ``top.g`` is the gravitational acceleration.)
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta` in [-1, 1], any shape.
+
+    Returns
+    -------
+    ndarray
+        g [kg m²], the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> g1 = float(g_coeff(top, 1.0))          # at the pole: (I1 + mR^2 (alpha - 1)^2) / 2
+    >>> bool(abs(g1 - 0.5 * (top.I1 + top.m * top.R**2 * (top.alpha - 1) ** 2)) < 1e-18)
+    True
+    """
+    z = check_z(z)
+    return g_core(top, z)
+
+def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""The effective potential :math:`V(z, D, \lambda)` [J], vectorised (broadcasting).
+
+    :math:`V = mgR(1-\alpha z) + \tfrac12[k_1N^2 + k_2DN + k_3D^2]` with
+    :math:`N = \lambda + (\alpha - z)D/\sqrt{d(z)}` and the :math:`k_i` of :func:`V_coefficients`.
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta`, in [-1, 1].
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        V [J], the broadcast shape.  ``+inf`` at ``z = ±1`` unless ``D/lam`` is the
+        vertical-rotation ratio of that pole (to relative tolerance ``RATIO_TOL``),
+        where the finite limit :math:`mgR(1\mp\alpha) + D^2/(2I_3 d(\pm1))` is returned.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> float(V(top, 1.0, 1e-4, 0.0))                  # off the vertical-rotation line
+    inf
+    >>> r = vertical_ratio(top, 1)
+    >>> E = float(V(top, 1.0, r * 1e-4, 1e-4))           # on it: gravity + spin energy
+    >>> bool(abs(E - (top.mgR * (1 - top.alpha) + (r * 1e-4) ** 2 / (2 * top.I3 * routh_d(top, 1.0)))) < 1e-15)
+    True
+    """
+    z = check_z(z)
+    D = check_finite("D", D)
+    lam = check_finite("lam", lam)
+    z, D, lam = np.broadcast_arrays(z, D, lam)
+    out = V_core(top, z, (1.0 - z) * (1.0 + z), D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
+    r"""V without validation, from z and :math:`s^2 = 1 - z^2`, in the floating type of ``z`` (also ``numpy.longdouble``).
+
+    ``s2`` is given separately because near the poles :math:`\sin^2\theta` is accurate
+    where :math:`1 - \cos^2\theta` is not.  At ``s2 == 0`` the pole limit of :func:`V`.
+
+    Parameters
+    ----------
+    top : TippeTop
+    z, s2 : ndarray
+        :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
+    D, lam : ndarray
+        Routh's and Jellett's integrals [kg m²/s], the shape of ``z``.
+
+    Returns
+    -------
+    ndarray
+        V [J], the shape of ``z``.
+    """
+    one = np.ones_like(z)
+    al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
+    beta, gamma = top.beta * one, top.gamma * one
+    A = al - z
+    d = gamma + beta * A**2 + beta * gamma * s2
+    w3 = D / (I3 * np.sqrt(d))
+    N = lam + A * I3 * w3
+    mR2 = top.m * top.R**2 * one
+    pole = s2 == 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        first = (mR2 * A**2 + I1) * N**2 / (I1**2 * s2)
+    on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * I3 * w3))
+    first = np.where(pole, np.where(on_ratio, 0.0, np.inf), first)
+    return top.mgR * one * (1.0 - al * z) + 0.5 * (
+        first + 2.0 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2)
+
+
+def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`V(\cos\theta, D, \lambda)` as a function of θ, vectorised; θ = 0, π map exactly to z = ±1.
+
+    Parameters
+    ----------
+    top : TippeTop
+    theta : array_like
+        Inclination [rad] in [0, π].
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        V [J], the broadcast shape (see :func:`V` at the poles).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or θ is outside [0, π].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> bool(np.isclose(V_theta(top, 1.0, 1e-4, 2e-4), V(top, np.cos(1.0), 1e-4, 2e-4), rtol=1e-14))
+    True
+    """
+    theta = check_finite("theta", theta)
+    if np.any((theta < 0) | (theta > np.pi)):
+        raise ValueError("theta must lie in [0, pi]")
+    theta, D, lam = np.broadcast_arrays(theta, check_finite("D", D), check_finite("lam", lam))
+    z = np.where(theta == 0.0, 1.0, np.where(theta == np.pi, -1.0, np.cos(theta)))
+    s2 = np.where((theta == 0.0) | (theta == np.pi), 0.0, np.sin(theta) ** 2)
+    out = V_core(top, z, s2, D, lam)
+    return out[()] if out.ndim == 0 else out
+
+
+def vertical_ratio(top: "TippeTop", pole: int) -> float:
+    r"""The ratio :math:`D/\lambda` of the vertical rotations at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
+
+    :math:`D/\lambda = -\sqrt{d(\pm1)}/(\alpha \mp 1)`.  For ``alpha = 1`` the
+    rotation at θ = 0 has λ = 0 and the ratio is infinite.
+
+    Parameters
+    ----------
+    top : TippeTop
+    pole : {+1, -1}
+        +1 for θ = 0, −1 for θ = π.
+
+    Returns
+    -------
+    float
+        D/λ (dimensionless), ``inf`` for θ = 0 when α = 1.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or −1.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top            # alpha = 0.3
+    >>> round(vertical_ratio(top, 1), 6), round(float(-routh_d(top, 1.0) ** 0.5 / (top.alpha - 1)), 6)
+    (2.101991, 2.101991)
+    """
+    pole = check_pole(pole)
+    denom = top.alpha - pole
+    if denom == 0.0:
+        return float(np.inf)
+    return float(-np.sqrt(routh_d(top, float(pole))) / denom)
+
+
+def V_coefficients(top: "TippeTop", z: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    r"""V as a quadratic form in (λ, D): :math:`V = U(z) + a(z)\lambda^2 + b(z)\lambda D + c(z)D^2`.
+
+    With :math:`p = 1/(I_3\sqrt d)`, :math:`q = (\alpha - z)/\sqrt d`,
+    :math:`k_1 = (mR^2(\alpha-z)^2 + I_1)/(I_1^2(1-z^2))`, :math:`k_2 = 2mR^2(\alpha-z)p/I_1`,
+    :math:`k_3 = (mR^2(1-z^2) + I_3)p^2`:
+    :math:`U = mgR(1-\alpha z)`, :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`,
+    :math:`c = (k_1q^2 + k_2q + k_3)/2`.  Only for :math:`|z| < 1`.
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta` in (-1, 1), any shape.
+
+    Returns
+    -------
+    U, a, b, c : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)], the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1` (a is infinite at the poles).
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> U, a, b, c = V_coefficients(top, 0.2)
+    >>> D, lam = 1e-4, 3e-4
+    >>> bool(abs(U + a * lam**2 + b * lam * D + c * D**2 - V(top, 0.2, D, lam)) < 1e-15)
+    True
+    """
+    z = check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("V_coefficients is defined for |z| < 1 only (a is infinite at the poles)")
+    return quadratic_coefficients(n_form(top, z, (1.0 - z) * (1.0 + z)))
+
+
+def quadratic_coefficients(coefficients: tuple) -> tuple:
+    r"""The coefficients (U, a, b, c) of V as a quadratic form in (λ, D), from those of its N form.
+
+    :math:`a = k_1/2`, :math:`b = k_1q + k_2/2`, :math:`c = (k_1q^2 + k_2q + k_3)/2`
+    (:func:`V_coefficients`).
+
+    Parameters
+    ----------
+    coefficients : tuple of ndarray
+        ``(U, k1, k2, k3, q)`` of :func:`n_form`, of one shape.
+
+    Returns
+    -------
+    U, a, b, c : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²)], same shape.
+    """
+    U, k1, k2, k3, q = coefficients
+    return U, 0.5 * k1, k1 * q + 0.5 * k2, 0.5 * (k1 * q**2 + k2 * q + k3)
+
+
+def n_form(top: "TippeTop", z, s2):
+    r"""θ-only factors of V written around :math:`N = \lambda + qD` (∝ φ̇ sin²θ).
+
+    :math:`V = U + \tfrac12 k_1 N^2 + \tfrac12 k_2 D N + \tfrac12 k_3 D^2` with the
+    :math:`k_i, q` of :func:`V_coefficients` (evaluate it with :func:`V_from_n_form`).  Only :math:`k_1` is
+    singular at the poles, and it multiplies :math:`N^2`, which vanishes there on the
+    vertical-rotation lines: unlike the expanded quadratic form, this stays accurate
+    to rounding as θ → 0, π (the expanded form loses ~eps/θ⁴ relative in dV/dθ).
+    Works for complex z, s2 (complex-step derivatives).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z, s2 : array_like (real or complex)
+        :math:`\cos\theta` and :math:`\sin^2\theta` (given separately: near the
+        poles :math:`\sin^2\theta` is accurate where :math:`1 - \cos^2\theta` is
+        not), broadcast together; not validated.
+
+    Returns
+    -------
+    U, k1, k2, k3, q : ndarray
+        [J, 1/(kg m²), 1/(kg m²), 1/(kg m²), 1], the broadcast shape.
+    """
+    A = top.alpha - z
+    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+    mR2 = top.m * top.R**2
+    p = 1.0 / (top.I3 * np.sqrt(d))
+    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
+            2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
+
+
+def V_from_n_form(coefficients: tuple, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""V from the coefficients of its N form: :math:`V = U + \tfrac12(k_1N^2 + k_2DN + k_3D^2)`, :math:`N = \lambda + qD`.
+
+    Parameters
+    ----------
+    coefficients : tuple of ndarray
+        ``(U, k1, k2, k3, q)`` of :func:`n_form` (real or complex).
+    D, lam : array_like
+        Routh's and Jellett's integrals [kg m²/s], broadcast with the coefficients;
+        not validated.
+
+    Returns
+    -------
+    ndarray
+        V [J], the broadcast shape.
+    """
+    U, k1, k2, k3, q = coefficients
+    N = lam + q * D
+    return U + 0.5 * (k1 * N**2 + k2 * D * N + k3 * D**2)
+
+
+@lru_cache(maxsize=32)
+def grid_coefficients(top: "TippeTop", grid: str = "separation") -> tuple[NDArray, ...]:
+    r"""The N-form coefficients (:func:`n_form`) of V on one of the θ grids :data:`GRIDS`, cached.
+
+    Parameters
+    ----------
+    top : TippeTop
+    grid : {"separation", "atlas"}
+        :data:`THETA_GRID` or :data:`ATLAS_GRID`.
+
+    Returns
+    -------
+    U, k1, k2, k3, q : ndarray, shape (grid size,)
+
+    Raises
+    ------
+    ValueError
+        For another grid name.
+    """
+    if grid not in GRIDS:
+        raise ValueError(f"grid must be one of {sorted(GRIDS)}, got {grid!r}")
+    theta = GRIDS[grid]
+    return n_form(top, np.cos(theta), np.sin(theta) ** 2)
+
+
+def V_on_grid(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""V on the θ grid ``[0] + THETA_GRID + [pi]`` for each (D, λ).
+
+    In the N form (:func:`V_from_n_form`), accurate to rounding next to the poles also on
+    the vertical-rotation lines (the expanded quadratic form is not).
+
+    Parameters
+    ----------
+    top : TippeTop
+    D, lam : array_like, shape (...)
+        Routh's and Jellett's integrals [kg m²/s], finite, of one shape.
+
+    Returns
+    -------
+    ndarray, shape (..., THETA_GRID.size + 2)
+        V [J].
+    """
+    D = np.asarray(D, float)[..., None]
+    lam = np.asarray(lam, float)[..., None]
+    inner = V_from_n_form(grid_coefficients(top, "separation"), D, lam)
+    north = V(top, 1.0, D, lam)
+    south = V(top, -1.0, D, lam)
+    return np.concatenate([north, inner, south], axis=-1)
+
+
+def V_theta_complex(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r"""V(cos θ, D, λ) for complex θ (the N form of :func:`n_form`, analytically continued), for complex-step derivatives.
+
+    Parameters
+    ----------
+    top : TippeTop
+    theta : array_like (complex)
+        Inclination [rad], real part in (0, π); not checked.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray (complex)
+        V [J], the broadcast shape.
+    """
+    theta = np.asarray(theta, dtype=complex)
+    return V_from_n_form(n_form(top, np.cos(theta), np.sin(theta) ** 2), D, lam)
+
+
+def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(\cos\theta, D, \lambda)/\partial\theta` [J/rad] by the complex step.
+
+    :math:`\mathrm{Im}\,V(\theta + ih)/h` with :math:`h = 10^{-30}`: exact to rounding, for 0 < θ < π.
+
+    Parameters
+    ----------
+    top : TippeTop
+    theta : array_like
+        Inclination [rad] in (0, π); not checked.
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        dV/dθ [J/rad], the broadcast shape.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> D, lam, h = 1e-4, 2e-4, 1e-5
+    >>> fd = (V_theta(top, 1.0 + h, D, lam) - V_theta(top, 1.0 - h, D, lam)) / (2 * h)
+    >>> bool(abs(dV_dtheta(top, 1.0, D, lam) - fd) < 1e-9 * abs(fd))
+    True
+    """
+    h = 1e-30
+    theta = np.asarray(theta, dtype=float)
+    return np.imag(V_theta_complex(top, theta + 1j * h, D, lam)) / h
+
+
+def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
+    r""":math:`h(z) = (\alpha - z)/\sqrt{d(z)}` (dimensionless), so that :math:`I_1\dot\varphi\sin^2\theta = \lambda + h D`.
+
+    Strictly decreasing on [−1, 1]:
+    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
+    without the minus sign).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta` in [-1, 1].
+
+    Returns
+    -------
+    ndarray
+        h, the shape of ``z``.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> round(float(h_ratio(top, 1.0)), 6), round(float(h_ratio(top, -1.0)), 6)
+    (-0.475739, 0.572016)
+    >>> round(float(h_ratio(top, 1.0) * vertical_ratio(top, 1)), 12)   # N(1) = 0 on the line D = r lambda
+    -1.0
+    """
+    z = check_z(z)
+    return (top.alpha - z) / np.sqrt(routh_d(top, z))
+
+
+def dV_dz(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial V(z, D, \lambda)/\partial z` [J] by the complex step, for −1 < z < 1 (vectorised).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta` in (-1, 1).
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        dV/dz [J], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1`.
+    """
+    z = check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("dV_dz is defined for |z| < 1 only")
+    h = 1e-30
+    zc = z + 1j * h
+    return np.imag(V_from_n_form(n_form(top, zc, (1.0 - zc) * (1.0 + zc)), D, lam)) / h
+
+
+def d2V_dz2(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
+    r""":math:`\partial^2 V/\partial z^2` [J], vectorised, for −1 < z < 1: the paper's convexity quantity.
+
+    Central differences of the exact (complex-step) :func:`dV_dz` with one
+    Richardson step (relative error ~1e-9 away from the poles).
+
+    Parameters
+    ----------
+    top : TippeTop
+    z : array_like
+        :math:`\cos\theta` in (-1, 1).
+    D, lam : array_like
+        Routh's integral D and Jellett's integral λ [kg m²/s], broadcast with the other arguments.
+
+    Returns
+    -------
+    ndarray
+        d²V/dz² [J], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If ``z`` is not finite or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> U, a, b, c = V_coefficients(top, 0.3)
+    >>> # at D = 0, V = U + a lam^2 with U linear in z: d2V/dz2 = lam^2 a''(z)
+    >>> h = 1e-4
+    >>> a2 = (V_coefficients(top, 0.3 + h)[1] - 2 * a + V_coefficients(top, 0.3 - h)[1]) / h**2
+    >>> bool(abs(d2V_dz2(top, 0.3, 0.0, 1e-4) - 1e-8 * a2) < 1e-6 * abs(1e-8 * a2))
+    True
+    """
+    z = check_z(z)
+    if np.any(np.abs(z) == 1.0):
+        raise ValueError("d2V_dz2 is defined for |z| < 1 only")
+    h = 1e-3 * (1.0 - np.abs(z))
+
+    def c(hh):
+        return (dV_dz(top, z + hh, D, lam) - dV_dz(top, z - hh, D, lam)) / (2 * hh)
+    return (4 * c(h / 2) - c(h)) / 3
