@@ -29,6 +29,7 @@ from test_atlas import _reference_minimum  # noqa: E402  (the test's 30-digit re
 from ttlib import DEFAULT_TOP  # noqa: E402
 from ttlib import atlas as A  # noqa: E402
 from ttlib import separation as S  # noqa: E402
+from ttlib.integrals import integrals  # noqa: E402
 
 
 def main() -> None:
@@ -64,7 +65,7 @@ def main() -> None:
     # 4. classify, vectorised over triples, against a loop of scalar calls
     y = np.stack([rng.uniform(0.1, 3.0, 10_000), rng.uniform(-22, 22, 10_000),
                   rng.uniform(-22, 22, 10_000), rng.uniform(-100, 100, 10_000)])
-    Dc, lc, Ec = top.integrals(y[0], y[1], y[2], y[3])
+    Dc, lc, Ec = integrals(top, y[0], y[1], y[2], y[3])
     t0 = time.perf_counter()
     cls = A.classify(top, Dc, lc, Ec)
     t_classify = time.perf_counter() - t0

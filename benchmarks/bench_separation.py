@@ -15,7 +15,7 @@ It prints three tables and writes ``benchmarks/results_separation.json``
 2. cost       wall time of one ``nutation_period`` call against the wall time
               of a simulation over a few (3.5) periods with
               ``axis_turning_times`` (median of repeats, ``time.perf_counter``).
-3. vectorised ``top.V`` and ``top.turning_points`` on 10^5 (D, lam, E) triples
+3. vectorised ``separation.V`` and ``separation.turning_points`` on 10^5 (D, lam, E) triples
               from random physical states (theta0 = the states' theta); on
               1000 of them the turning points must bracket theta.
 
@@ -40,6 +40,8 @@ import scipy
 
 import ttlib
 from ttlib import DEFAULT_TOP
+from ttlib import separation
+from ttlib.integrals import integrals
 from ttlib.separation import V_theta
 from ttlib.simulation import axis_turning_times
 
@@ -103,7 +105,7 @@ def median_time(fn, repeat):
 
 
 def integrals_of(y):
-    D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     return float(D), float(lam), float(E)
 
 
@@ -113,7 +115,7 @@ def quad_period(y):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            T = float(top.nutation_period(D, lam, E, theta0=y[0]))
+            T = float(separation.nutation_period(top, D, lam, E, theta0=y[0]))
             err = None
         except Exception as exc:              # a failure is a result, not a crash
             T, err = float("nan"), f"{type(exc).__name__}: {exc}"
@@ -194,7 +196,7 @@ def bench_accuracy():
     for name, y in STATES:
         y = np.array(y, dtype=float)
         D, lam, E = integrals_of(y)
-        th1, th2 = (float(v) for v in top.turning_points(D, lam, E, theta0=y[0]))
+        th1, th2 = (float(v) for v in separation.turning_points(top, D, lam, E, theta0=y[0]))
         T, err, msgs = quad_period(y)
         t0 = time.perf_counter()
         T_sim, n = simulated_period(y, T, N_PERIODS_REF)
@@ -246,7 +248,7 @@ def bench_cost(acc_rows):
         D, lam, E = r["D"], r["lam"], r["E"]
         with warnings.catch_warnings():     # already recorded by bench_accuracy
             warnings.simplefilter("ignore")
-            t_quad, T = median_time(lambda: top.nutation_period(D, lam, E, theta0=y[0]), REPEAT_QUAD)
+            t_quad, T = median_time(lambda: separation.nutation_period(top, D, lam, E, theta0=y[0]), REPEAT_QUAD)
         t_end = FEW_PERIODS * T
         t_sim, ev = median_time(lambda: axis_turning_times(top, y, t_end), REPEAT_SIM)
         T_few = (ev[-1] - ev[0]) / (len(ev) - 1)
@@ -284,14 +286,14 @@ def bench_vectorised():
     theta_dot = rng.uniform(-w, w, N_RANDOM)
     phi_dot = rng.uniform(-w, w, N_RANDOM)
     omega3 = rng.uniform(-100.0, 100.0, N_RANDOM)
-    D, lam, E = top.integrals(theta, theta_dot, phi_dot, omega3)
+    D, lam, E = integrals(top, theta, theta_dot, phi_dot, omega3)
     z = np.cos(theta)
 
-    top.V(z[:10], D[:10], lam[:10])                  # warm-up
-    top.turning_points(D[:10], lam[:10], E[:10], theta0=theta[:10])
-    t_int, _ = median_time(lambda: top.integrals(theta, theta_dot, phi_dot, omega3), 5)
-    t_V, Vz = median_time(lambda: top.V(z, D, lam), 5)
-    t_tp, (th1, th2) = median_time(lambda: top.turning_points(D, lam, E, theta0=theta), 3)
+    separation.V(top, z[:10], D[:10], lam[:10])                  # warm-up
+    separation.turning_points(top, D[:10], lam[:10], E[:10], theta0=theta[:10])
+    t_int, _ = median_time(lambda: integrals(top, theta, theta_dot, phi_dot, omega3), 5)
+    t_V, Vz = median_time(lambda: separation.V(top, z, D, lam), 5)
+    t_tp, (th1, th2) = median_time(lambda: separation.turning_points(top, D, lam, E, theta0=theta), 3)
 
     # V at the state's own z must not exceed E (E - V = g(z) theta_dot^2 >= 0)
     V_excess = float(np.max((Vz - E) / np.abs(E)))
@@ -318,9 +320,9 @@ def bench_vectorised():
                n_theta1_at_pole=int(np.sum(th1 == 0.0)), n_theta2_at_pole=int(np.sum(th2 == np.pi)))
     print(f"\n3. Vectorisation on {N_RANDOM} random (D, lam, E) triples (theta0 = the states' theta)")
     print(f"{'call':34s} {'wall [s]':>10s} {'per triple [us]':>16s}")
-    print(f"{'top.integrals (for reference)':34s} {t_int:10.3f} {1e6 * t_int / N_RANDOM:16.3f}")
-    print(f"{'top.V(z, D, lam)':34s} {t_V:10.3f} {1e6 * t_V / N_RANDOM:16.3f}")
-    print(f"{'top.turning_points(D, lam, E, th)':34s} {t_tp:10.3f} {1e6 * t_tp / N_RANDOM:16.3f}")
+    print(f"{'integrals (for reference)':34s} {t_int:10.3f} {1e6 * t_int / N_RANDOM:16.3f}")
+    print(f"{'separation.V(top, z, D, lam)':34s} {t_V:10.3f} {1e6 * t_V / N_RANDOM:16.3f}")
+    print(f"{'separation.turning_points(top, D, lam, E, th)':34s} {t_tp:10.3f} {1e6 * t_tp / N_RANDOM:16.3f}")
     print(f"turning points bracket theta: {n_bracket}/{N_CHECK} checked "
           f"(all {N_RANDOM}: {out['all_bracketed']}); max |E - V_theta(theta_i)|/E = "
           f"{out['check_max_residual_rel']:.1e}; max (V(state) - E)/E = {V_excess:.1e}; "

@@ -7,7 +7,9 @@ from hypothesis import given, settings, strategies as st
 from ttlib import DEFAULT_TOP
 from ttlib import atlas as A
 from ttlib import separation as S
+from ttlib import simulation
 from ttlib import special as SP
+from ttlib.integrals import integrals
 
 from conftest import euler_states, tops
 
@@ -63,7 +65,7 @@ def test_minimal_surface_matches_the_other_minimiser(data):
     """Two independent minimisers (atlas: grid + Newton; separation: grid + Chandrupatla) agree."""
     top = data.draw(tops())
     y = data.draw(euler_states(top))
-    D, lam, _ = top.integrals(y[0], y[3], y[4], y[5])
+    D, lam, _ = integrals(top, y[0], y[3], y[4], y[5])
     E1, _ = A.minimal_surface(top, D, lam)
     E2, _ = S.minimum_of_V(top, D, lam)
     assert abs(E1 - E2) <= 1e-12 * max(abs(E2), top.mgR)
@@ -100,11 +102,11 @@ def test_complex_step_derivative():
 def test_precessions_and_vertical_rotations():
     top = DEFAULT_TOP
     y = SP.precession_state(top, 1.0, SP.precession_phi_dot(top, 1.0, 100.0)[0])
-    c = A.classify(top, *top.integrals(y[0], y[3], y[4], y[5]))
+    c = A.classify(top, *integrals(top, y[0], y[3], y[4], y[5]))
     assert c.kind[()] == "precession"
     for pole in (1, -1):
         y = SP.vertical_rotation(top, 150.0, pole)
-        D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
+        D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
         c = A.classify(top, D, lam, E)
         # both spins are fast (the inverted one needs |omega3| > 20.5 rad/s, see test_atlas_curves)
         assert c.kind[()] == "vertical rotation"
@@ -112,7 +114,7 @@ def test_precessions_and_vertical_rotations():
     # a slow inverted spin is not the minimum of V: its triple is also that of the homoclinic
     # nutation that approaches theta = pi asymptotically
     y = SP.vertical_rotation(top, 10.0, -1)
-    c = A.classify(top, *top.integrals(y[0], y[3], y[4], y[5]))
+    c = A.classify(top, *integrals(top, y[0], y[3], y[4], y[5]))
     assert c.kind[()] == "through a pole" and c.at[()] == "theta2"
     assert c.theta2[()] == np.pi and c.theta1[()] < 3.0
 
@@ -121,11 +123,11 @@ def test_precessions_and_vertical_rotations():
 def test_kinds_of_nutation_against_simulation(phi_dot, expected):
     top = DEFAULT_TOP
     y0 = np.array([0.8, 0.0, 0.0, 0.0, phi_dot, 30.0])
-    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    D, lam, E = integrals(top, y0[0], y0[3], y0[4], y0[5])
     c = A.classify(top, D, lam, E)
     assert c.kind[()] == expected
-    T = top.nutation_period(D, lam, E, theta0=y0[0])
-    traj = top.simulate(y0, np.linspace(0, 2 * T, 4001))
+    T = S.nutation_period(top, D, lam, E, theta0=y0[0])
+    traj = simulation.simulate(top, y0, np.linspace(0, 2 * T, 4001))
     pd = traj.phi_dot
     if expected == "waves":
         assert np.all(pd < 0) or np.all(pd > 0)
@@ -141,7 +143,7 @@ def test_families():
     for y, fam in ((SP.planar_pendulum_state(top, 1.0, 0.5), "D = lambda = 0"),
                    (SP.spherical_pendulum_state(top, 1.0, 0.5, 3.0), "D = 0"),
                    (SP.lambda_zero_state(top, 1.0, 0.5, 50.0), "lambda = 0")):
-        D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
+        D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
         if fam == "lambda = 0":
             lam = 0.0
         c = A.classify(top, D, lam, E)

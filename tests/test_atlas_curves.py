@@ -13,6 +13,8 @@ from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import atlas as A
 from ttlib import gallery as G
 from ttlib import separation as S
+from ttlib import simulation
+from ttlib.integrals import integrals
 
 from conftest import SLOW_PHASES, tops
 from test_atlas import _V_mp
@@ -96,7 +98,7 @@ def test_h_ratio_is_decreasing_with_the_corrected_derivative():
 def test_a_state_at_rest_in_phi_is_a_cusp(top, theta, omega3):
     """theta_dot = phi_dot = 0 with a spin is a cusp point by definition: the cusp surface
     passes through its integrals, at its latitude, and classify says cusps there."""
-    D, lam, E = top.integrals(theta, 0.0, 0.0, omega3)
+    D, lam, E = integrals(top, theta, 0.0, 0.0, omega3)
     cs = A.cusp_surface(top, D, lam)
     assert cs.exists
     assert abs(cs.theta - theta) <= 1e-9
@@ -275,11 +277,11 @@ def test_loops_sit_where_phi_dot_runs_against_the_drift(phi_dot, theta0):
     """Simulated: at the circle named by classify, phi_dot has the sign opposite to the net advance of phi."""
     top = DEFAULT_TOP
     y0 = np.array([theta0, 0.0, 0.0, 0.0, phi_dot, 30.0])
-    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    D, lam, E = integrals(top, y0[0], y0[3], y0[4], y0[5])
     c = A.classify(top, D, lam, E)
     assert c.kind[()] == "loops"
-    T = top.nutation_period(D, lam, E, theta0=theta0)
-    traj = top.simulate(y0, np.linspace(0, T, 2001))
+    T = S.nutation_period(top, D, lam, E, theta0=theta0)
+    traj = simulation.simulate(top, y0, np.linspace(0, T, 2001))
     drift = traj.phi[-1] - traj.phi[0]
     i = np.argmin(traj.theta) if c.at[()] == "theta1" else np.argmax(traj.theta)
     assert traj.phi_dot[i] * drift < 0
@@ -291,10 +293,10 @@ def test_motions_through_a_pole():
     """On the theta = 0 line above V(0) the axis passes through the vertical: neither cusp nor loop."""
     top = DEFAULT_TOP
     y0 = np.array([0.0, 0.0, 0.0, 3.0, 0.0, 40.0])        # at the pole, tipping with theta_dot = 3 rad/s
-    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    D, lam, E = integrals(top, y0[0], y0[3], y0[4], y0[5])
     c = A.classify(top, D, lam, E)
     assert c.kind[()] == "through a pole" and c.at[()] == "theta1" and c.theta1[()] == 0.0
-    traj = top.simulate(y0, np.linspace(0, 0.5, 2001))
+    traj = simulation.simulate(top, y0, np.linspace(0, 0.5, 2001))
     assert traj.theta.min() < 1e-3 and traj.theta.max() == pytest.approx(c.theta2[()], rel=1e-3)
     assert A.kind_map(top, D, lam, E)[()] == 8
     with pytest.raises(ValueError, match="passes through a pole"):
@@ -322,14 +324,14 @@ def test_classification_against_simulated_phi_dot(data):
     theta = data.draw(st.floats(0.3, 2.8))
     y0 = np.array([theta, 0.0, 0.0, data.draw(st.floats(-1, 1)) * w0,
                    data.draw(st.floats(-3, 3)) * w0, data.draw(st.floats(-8, 8)) * w0])
-    D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
+    D, lam, E = integrals(top, y0[0], y0[3], y0[4], y0[5])
     c = A.classify(top, D, lam, E)
     kind = c.kind[()]
     if kind in ("precession", "vertical rotation", "through a pole", "planar"):
         return                     # measure-zero cases, tested separately
     assert c.theta1[()] - 1e-9 <= theta <= c.theta2[()] + 1e-9
-    T = top.nutation_period(D, lam, E, theta0=theta)
-    traj = top.simulate(y0, np.linspace(0, 1.05 * T, 3001))
+    T = S.nutation_period(top, D, lam, E, theta0=theta)
+    traj = simulation.simulate(top, y0, np.linspace(0, 1.05 * T, 3001))
     assert traj.theta.min() >= c.theta1[()] - 1e-8 and traj.theta.max() <= c.theta2[()] + 1e-8
     pd = traj.phi_dot
     scale = np.abs(pd).max()

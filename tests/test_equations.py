@@ -5,6 +5,7 @@ import sympy as sp
 from hypothesis import given, strategies as st
 
 from ttlib import DEFAULT_TOP, euler_to_vector, vector_to_euler
+from ttlib import equations
 from ttlib import symbolic as S
 from ttlib.equations import rolling_kernel
 from ttlib.kinematics import moving_frame
@@ -35,7 +36,7 @@ def test_vector_and_euler_forms_agree(data):
     """d/dt of the vector state computed by the chain rule from euler_rhs equals vector_rhs."""
     top = data.draw(tops())
     y = data.draw(euler_states(top))
-    dy = top.euler_rhs(0.0, y)
+    dy = equations.euler_rhs(top, 0.0, y)
     th, ph, _, thd, phd, w3 = y
     e1, e2, e3 = moving_frame(th, ph)
     s, c = np.sin(th), np.cos(th)
@@ -46,7 +47,7 @@ def test_vector_and_euler_forms_agree(data):
     thdd, phdd, w3d = dy[3], dy[4], dy[5]
     omega_dot = (-(phdd * s + phd * c * thd) * e1 - phd * s * de1 + thdd * e2 + thd * de2
                  + w3d * e3 + w3 * de3)
-    vec = top.vector_rhs(0.0, euler_to_vector(y))
+    vec = equations.vector_rhs(top, 0.0, euler_to_vector(y))
     scale = np.linalg.norm(omega_dot) + np.linalg.norm(vec[:3]) + 1.0
     assert np.allclose(vec[:3], omega_dot, atol=1e-11 * scale, rtol=0)
     assert np.allclose(vec[3:], de3, atol=1e-12 * (1 + np.linalg.norm(de3)))
@@ -56,11 +57,11 @@ def test_vector_and_euler_forms_agree(data):
 def test_vectorised_rhs_matches_scalar_calls(data):
     top = data.draw(tops())
     ys = np.array([data.draw(euler_states(top)) for _ in range(4)]).T
-    batch = top.euler_rhs(0.0, ys)
-    single = np.array([top.euler_rhs(0.0, ys[:, i]) for i in range(4)]).T
+    batch = equations.euler_rhs(top, 0.0, ys)
+    single = np.array([equations.euler_rhs(top, 0.0, ys[:, i]) for i in range(4)]).T
     assert np.allclose(batch, single, rtol=1e-14, atol=0)
-    vb = top.vector_rhs(0.0, euler_to_vector(ys))
-    vs = np.array([top.vector_rhs(0.0, euler_to_vector(ys[:, i])) for i in range(4)]).T
+    vb = equations.vector_rhs(top, 0.0, euler_to_vector(ys))
+    vs = np.array([equations.vector_rhs(top, 0.0, euler_to_vector(ys[:, i])) for i in range(4)]).T
     assert np.allclose(vb, vs, rtol=1e-13, atol=1e-13 * np.abs(vs).max())
 
 
@@ -70,7 +71,7 @@ def test_fast_kernel_matches_linear_algebra(data):
     y = data.draw(euler_states(top))
     x = np.concatenate([euler_to_vector(y), [0.3, -0.2, 0.1]])
     k = np.array(rolling_kernel(top)(x))
-    ref = top.vector_rhs(0.0, x[:6])
+    ref = equations.vector_rhs(top, 0.0, x[:6])
     assert np.allclose(k[:6], ref, rtol=1e-11, atol=1e-11 * np.abs(ref).max())
     assert np.allclose(k[6:9], np.cross(x[:3], x[6:9]))
 
@@ -79,7 +80,7 @@ def test_vector_rhs_regular_at_the_poles():
     top = DEFAULT_TOP
     for th in (0.0, np.pi):
         y = euler_to_vector([th, 0.0, 0.0, 0.0, 0.0, 150.0])
-        dy = top.vector_rhs(0.0, y)
+        dy = equations.vector_rhs(top, 0.0, y)
         assert np.all(np.isfinite(dy))
         # an exactly vertical spin is an equilibrium of the axis and the spin
         assert np.allclose(dy, 0.0, atol=1e-12)
@@ -87,9 +88,9 @@ def test_vector_rhs_regular_at_the_poles():
 
 def test_euler_rhs_refuses_the_poles():
     with pytest.raises(ValueError, match="singular at theta = 0 and theta = pi"):
-        DEFAULT_TOP.euler_rhs(0.0, [0.0, 0, 0, 0.1, 0, 100])
+        equations.euler_rhs(DEFAULT_TOP, 0.0, [0.0, 0, 0, 0.1, 0, 100])
     with pytest.raises(ValueError, match="singular"):
-        DEFAULT_TOP.euler_rhs(0.0, [np.pi, 0, 0, 0.1, 0, 100])
+        equations.euler_rhs(DEFAULT_TOP, 0.0, [np.pi, 0, 0, 0.1, 0, 100])
 
 
 def test_vector_to_euler_refuses_the_poles():
@@ -100,9 +101,9 @@ def test_vector_to_euler_refuses_the_poles():
 @pytest.mark.parametrize("bad", [np.zeros(5), np.zeros((7, 2)), [np.nan] * 6, 3.0])
 def test_malformed_states_rejected(bad):
     with pytest.raises(ValueError, match=r"^y must"):
-        DEFAULT_TOP.vector_rhs(0.0, bad)
+        equations.vector_rhs(DEFAULT_TOP, 0.0, bad)
     with pytest.raises(ValueError, match=r"^y must"):
-        DEFAULT_TOP.euler_rhs(0.0, bad)
+        equations.euler_rhs(DEFAULT_TOP, 0.0, bad)
 
 
 def test_euler_equations_match_the_symbolic_derivation_numerically():
@@ -116,7 +117,7 @@ def test_euler_equations_match_the_symbolic_derivation_numerically():
     rng = np.random.default_rng(1)
     for _ in range(50):
         y = np.array([rng.uniform(0.05, 3.1), 0, 0, *rng.normal(0, 20, 3)])
-        dy = top.euler_rhs(0.0, y)
+        dy = equations.euler_rhs(top, 0.0, y)
         args = (y[0], y[3], y[4], y[5])
         assert np.isclose(dy[3], fns["theta_ddot"](*args), rtol=1e-12, atol=1e-9)
         assert np.isclose(dy[4], fns["phi_ddot"](*args), rtol=1e-12, atol=1e-9)

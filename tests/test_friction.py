@@ -11,12 +11,14 @@ from hypothesis import assume, given, settings, strategies as st
 from conftest import SLOW_PHASES, euler_states, tops
 from ttlib import DEFAULT_TOP
 from ttlib import atlas, friction as F, separation as S, special, stability
+from ttlib import simulation
+from ttlib.integrals import integrals, routh_d, vector_integrals
 
 TOP = DEFAULT_TOP
 
 
 def _triple(top, y):
-    D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     return float(D), float(lam), float(E)
 
 
@@ -28,7 +30,7 @@ def test_force_on_motion_equals_simulated_force(data):
     y0 = data.draw(euler_states(top))
     D, lam, E = _triple(top, y0)
     T = 20 * np.sqrt(top.R / top.g)
-    tr = top.simulate(y0, np.linspace(0, T, 400))
+    tr = simulation.simulate(top, y0, np.linspace(0, T, 400))
     Fn, Ft = F.contact_force_on_motion(top, tr.theta, D, lam, E, np.sign(tr.theta_dot))
     scale = np.abs(tr.force).max()
     assert np.abs(Fn - tr.normal_force).max() < 1e-8 * scale
@@ -59,7 +61,7 @@ def test_extremes_match_long_simulation(y0):
     D, lam, E = _triple(TOP, y0)
     fn = F.friction_need(TOP, D, lam, E)
     T = S.nutation_period(TOP, D, lam, E)
-    tr = TOP.simulate(y0, np.linspace(0, 6 * T, 30001))
+    tr = simulation.simulate(TOP, y0, np.linspace(0, 6 * T, 30001))
     sim = F.trajectory_friction_need(tr)
     # the sampled extremes cannot beat the true ones, and get within the sampling error
     assert fn.min_normal_force <= sim["min_normal_force"] + 1e-12
@@ -83,7 +85,7 @@ def test_static_top():
 def test_vertical_rotation_needs_no_friction(pole):
     y = special.vertical_rotation(TOP, 50.0, pole)
     from ttlib.kinematics import euler_to_vector
-    D, lam, E = TOP.vector_integrals(euler_to_vector(y))
+    D, lam, E = vector_integrals(TOP, euler_to_vector(y))
     fn = F.friction_need(TOP, D, lam, E)
     assert fn.theta1 == fn.theta2 == (0.0 if pole == 1 else np.pi)
     assert fn.min_normal_force == pytest.approx(TOP.m * TOP.g, rel=1e-12)
@@ -95,7 +97,7 @@ def test_precessions_closed_form():
     th = np.array([0.3, 0.8, 1.5, 2.2, 2.9])
     for phid in (-30.0, 8.0, 25.0):
         w3 = np.array([special.precession_omega3(TOP, t, phid) for t in th])
-        D, lam, E = TOP.integrals(th, 0.0, phid, w3)
+        D, lam, E = integrals(TOP, th, 0.0, phid, w3)
         fn = F.friction_need(TOP, D, lam, E)
         ok = np.abs(fn.theta1 - th) < 1e-6          # the precession is the minimum of its V
         assert ok.sum() >= 3
@@ -117,9 +119,9 @@ def test_motion_through_the_pole():
     E = float(atlas.minimal_surface(TOP, D, lam)[0]) + 0.01 * TOP.mgR
     th1, th2 = F.turning_latitudes(TOP, D, lam, E)
     assert th2 == np.pi and th1 < np.pi - 0.05
-    w3 = D / (TOP.I3 * np.sqrt(TOP.d(-1.0)))
-    thd = np.sqrt((E - S.V_theta(TOP, np.pi, D, lam)) / TOP.g_coeff(-1.0))
-    tr = TOP.simulate(np.array([np.pi, 0, 0, thd, 0, w3]), np.linspace(0, 3, 30001))
+    w3 = D / (TOP.I3 * np.sqrt(routh_d(TOP, -1.0)))
+    thd = np.sqrt((E - S.V_theta(TOP, np.pi, D, lam)) / S.g_coeff(TOP, -1.0))
+    tr = simulation.simulate(TOP, np.array([np.pi, 0, 0, thd, 0, w3]), np.linspace(0, 3, 30001))
     assert tr.theta.min() == pytest.approx(th1, abs=1e-8)
     fn = F.friction_need(TOP, D, lam, E)
     sim = F.trajectory_friction_need(tr)
@@ -132,7 +134,7 @@ def test_losing_contact():
     y0 = np.array([0.2, 0.0, 0.0, 150.0, 0.0, 0.0])         # planar swing over the top
     D, lam, E = _triple(TOP, y0)
     fn = F.friction_need(TOP, D, lam, E)
-    tr = TOP.simulate(y0, np.linspace(0, 0.3, 3001))
+    tr = simulation.simulate(TOP, y0, np.linspace(0, 0.3, 3001))
     assert fn.min_normal_force < 0 and np.isinf(fn.mu_need) and np.isnan(fn.theta_mu)
     assert tr.normal_force.min() == pytest.approx(fn.min_normal_force, rel=1e-6)
     assert np.isinf(F.trajectory_friction_need(tr)["mu_need"])
@@ -167,7 +169,7 @@ def test_precession_closed_form_random_tops(top, theta0, k, sign):
     """A precession that is the minimum of its V: F_n = m g and mu_need from the closed form."""
     phid = sign * k * np.sqrt(top.g / top.R)
     w3 = special.precession_omega3(top, theta0, phid)
-    D, lam, E = top.integrals(theta0, 0.0, phid, w3)
+    D, lam, E = integrals(top, theta0, 0.0, phid, w3)
     E_min, th_min = atlas.minimal_surface(top, D, lam)
     assume(abs(th_min - theta0) < 1e-6)     # not a precession on a second branch of V (off the surface)
     fn = F.friction_need(top, D, lam, E)

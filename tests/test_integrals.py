@@ -5,6 +5,7 @@ from hypothesis import given, strategies as st
 
 from ttlib import DEFAULT_TOP, euler_to_vector
 from ttlib import symbolic as S
+from ttlib.integrals import integrals, vector_integrals
 
 from conftest import euler_states, tops
 
@@ -13,8 +14,8 @@ from conftest import euler_states, tops
 def test_coordinate_and_vector_formulas_agree(data):
     top = data.draw(tops())
     y = data.draw(euler_states(top))
-    D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
-    Dv, lamv, Ev = top.vector_integrals(euler_to_vector(y))
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
+    Dv, lamv, Ev = vector_integrals(top, euler_to_vector(y))
     scale = top.I3 * (np.abs(y[3:]).max() + 1.0)
     assert abs(D - Dv) <= 1e-12 * scale
     assert abs(lam - lamv) <= 1e-12 * scale
@@ -28,7 +29,7 @@ def test_jellett_is_minus_L_dot_a_over_R():
     omega, e3 = euler_to_vector(y)[:3], euler_to_vector(y)[3:]
     L = top.I1 * omega + (top.I3 - top.I1) * np.dot(omega, e3) * e3
     a = top.R * (top.alpha * e3 - np.array([0, 0, 1.0]))
-    _, lam, _ = top.integrals(y[0], y[3], y[4], y[5])
+    _, lam, _ = integrals(top, y[0], y[3], y[4], y[5])
     assert np.isclose(lam, -np.dot(L, a) / top.R, rtol=1e-13)
     assert not np.isclose(lam, -np.dot(L, a), rtol=1e-3)
 
@@ -37,16 +38,16 @@ def test_broadcasting():
     top = DEFAULT_TOP
     th = np.linspace(0.1, 3.0, 7)[:, None]
     w3 = np.array([10.0, 20.0, 30.0])
-    D, lam, E = top.integrals(th, 0.5, 2.0, w3)
+    D, lam, E = integrals(top, th, 0.5, 2.0, w3)
     assert D.shape == lam.shape == E.shape == (7, 3)
-    D1, lam1, E1 = top.integrals(th[3, 0], 0.5, 2.0, w3[1])
+    D1, lam1, E1 = integrals(top, th[3, 0], 0.5, 2.0, w3[1])
     assert np.isclose(D[3, 1], D1) and np.isclose(lam[3, 1], lam1) and np.isclose(E[3, 1], E1)
 
 
 def test_energy_has_the_potential_mgR_1_minus_alpha_cos():
     top = DEFAULT_TOP
     for th in (0.0, 1.0, np.pi):
-        _, _, E = top.integrals(th, 0.0, 0.0, 0.0)
+        _, _, E = integrals(top, th, 0.0, 0.0, 0.0)
         assert np.isclose(E, top.m * top.g * top.R * (1 - top.alpha * np.cos(th)), rtol=1e-15)
 
 

@@ -1,9 +1,12 @@
 """Rolling trajectories: conservation, the rolling constraint, the contact force, the poles."""
+from functools import partial
+
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
 from ttlib import DEFAULT_TOP
+from ttlib import equations, simulation
 
 from conftest import SLOW_PHASES, euler_states, tops
 
@@ -30,10 +33,10 @@ def test_integrals_conserved_over_50_nutation_periods(data):
     y0[3] = max(abs(y0[3]), 0.3 * np.sqrt(top.g / top.R))   # make sure theta nutates visibly
     w0 = np.sqrt(top.g / top.R)
     # sample finely, run until at least 50 oscillations of theta are seen
-    probe = top.simulate(y0, np.linspace(0, 10 * 2 * np.pi / w0, 4000))
+    probe = simulation.simulate(top, y0, np.linspace(0, 10 * 2 * np.pi / w0, 4000))
     n = max(_oscillations(probe.theta), 1)
     T = probe.t[-1] * 56 / n
-    traj = top.simulate(y0, np.linspace(0, T, 400 * 56))
+    traj = simulation.simulate(top, y0, np.linspace(0, T, 400 * 56))
     assert _oscillations(traj.theta) >= 50
     for drift in _drift(traj, top):
         assert drift < 1e-10
@@ -42,7 +45,7 @@ def test_integrals_conserved_over_50_nutation_periods(data):
 def test_default_top_long_run():
     top = DEFAULT_TOP
     y0 = np.array([0.3, 0.0, 0.0, 2.0, 0.0, 150.0])
-    traj = top.simulate(y0, np.linspace(0, 20, 200001))
+    traj = simulation.simulate(top, y0, np.linspace(0, 20, 200001))
     assert _oscillations(traj.theta) >= 50
     assert max(_drift(traj, top)) < 1e-10
 
@@ -51,7 +54,7 @@ def test_rolling_constraint_and_geometry():
     """The integrated centre-of-mass path rolls: d s/dt + omega x a = 0, and the contact point stays on z = 0."""
     top = DEFAULT_TOP
     t = np.linspace(0, 0.5, 50001)
-    traj = top.simulate([0.8, 0.1, 0.2, 4.0, 10.0, 100.0], t)
+    traj = simulation.simulate(top, [0.8, 0.1, 0.2, 4.0, 10.0, 100.0], t)
     assert np.abs(traj.contact_point[:, 2]).max() < 1e-15
     v_fd = np.gradient(traj.com, t, axis=0, edge_order=2)
     a = top.R * (top.alpha * traj.e3 - [0, 0, 1])
@@ -65,7 +68,7 @@ def test_contact_force_is_newton_and_euler():
     """F from Proposition 1 equals m dv/dt + m g z (Newton) and dL/dt = a x F (Euler), by finite differences."""
     top = DEFAULT_TOP
     t = np.linspace(0, 0.2, 40001)
-    traj = top.simulate([1.2, 0.0, 0.0, -3.0, 15.0, 80.0], t)
+    traj = simulation.simulate(top, [1.2, 0.0, 0.0, -3.0, 15.0, 80.0], t)
     acc = np.gradient(traj.com_velocity, t, axis=0, edge_order=2)
     F_newton = top.m * acc + top.m * top.g * np.array([0, 0, 1.0])
     scale = top.m * top.g
@@ -81,7 +84,7 @@ def test_contact_force_is_newton_and_euler():
 def test_vertical_spin_at_the_pole():
     """Started exactly at theta = 0 the top spins vertically; Euler angles stay finite."""
     top = DEFAULT_TOP
-    traj = top.simulate([0.0, 0.0, 0.0, 0.0, 0.0, 200.0], np.linspace(0, 1, 101))
+    traj = simulation.simulate(top, [0.0, 0.0, 0.0, 0.0, 0.0, 200.0], np.linspace(0, 1, 101))
     assert np.abs(traj.theta).max() < 1e-12
     assert np.all(np.isfinite(traj.phi)) and np.all(np.isfinite(traj.psi))
     assert np.allclose(traj.omega3, 200.0)
@@ -93,7 +96,7 @@ def test_through_the_pole_angles_continuous():
     top = DEFAULT_TOP
     t = np.linspace(0, 0.4, 40001)
     # tilted, swinging towards the pole with a tiny sideways velocity
-    traj = top.simulate([0.5, 0.0, 0.0, -12.0, 0.02, 0.0], t)
+    traj = simulation.simulate(top, [0.5, 0.0, 0.0, -12.0, 0.02, 0.0], t)
     assert traj.theta.min() < 0.01
     assert np.abs(np.diff(traj.phi)).max() < 1.0
     assert np.abs(np.diff(traj.psi)).max() < 1.0
@@ -115,10 +118,10 @@ def test_vector_and_euler_integrations_agree(data):
     y0[4] *= 0.3
     w0 = np.sqrt(top.g / top.R)
     t = np.linspace(0, 3 * 2 * np.pi / w0, 301)
-    traj = top.simulate(y0, t)
+    traj = simulation.simulate(top, y0, t)
     if np.sin(traj.theta).min() < 0.1:   # keep away from the poles, where the Euler form fails
         return
-    sol = solve_ivp(top.euler_rhs, (t[0], t[-1]), y0, method="DOP853", t_eval=t, rtol=1e-12, atol=1e-12)
+    sol = solve_ivp(partial(equations.euler_rhs, top), (t[0], t[-1]), y0, method="DOP853", t_eval=t, rtol=1e-12, atol=1e-12)
     assert np.allclose(sol.y[0], traj.theta, atol=1e-8)
     assert np.allclose(sol.y[1], traj.phi - traj.phi[0] + y0[1], atol=1e-7)
     assert np.allclose(sol.y[5], traj.omega3, rtol=1e-8, atol=1e-8 * w0)
@@ -128,13 +131,13 @@ def test_vector_and_euler_integrations_agree(data):
                                           ([0.0, np.nan], "finite")])
 def test_bad_times_rejected(t_eval, msg):
     with pytest.raises(ValueError, match=msg):
-        DEFAULT_TOP.simulate([0.5, 0, 0, 0, 0, 10.0], t_eval)
+        simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0, 10.0], t_eval)
 
 
 def test_bad_initial_state_rejected():
     with pytest.raises(ValueError, match=r"^y0 must have 6 components"):
-        DEFAULT_TOP.simulate([0.5, 0, 0, 0, 0], [0, 1])
+        simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0], [0, 1])
     with pytest.raises(ValueError, match=r"^y0 must be finite"):
-        DEFAULT_TOP.simulate([0.5, 0, 0, 0, 0, np.inf], [0, 1])
+        simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0, np.inf], [0, 1])
     with pytest.raises(ValueError, match=r"^rtol must be a positive number"):
-        DEFAULT_TOP.simulate([0.5, 0, 0, 0, 0, 1.0], [0, 1], rtol=-1)
+        simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0, 1.0], [0, 1], rtol=-1)

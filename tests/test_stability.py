@@ -12,7 +12,8 @@ from hypothesis import given, settings, strategies as st
 from conftest import tops
 from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import atlas, special, stability as St, symbolic as Sy
-from ttlib.integrals import integrals
+from ttlib import simulation
+from ttlib.integrals import integrals, routh_d
 from ttlib.separation import g_coeff
 
 TOP = DEFAULT_TOP
@@ -104,7 +105,7 @@ def test_tumbling_motion():
     for th in (0.4, 1.3, 2.6):
         y = St.tumbling_state(TOP, th)
         assert special.precession_omega3(TOP, th, y[4]) == pytest.approx(y[5], rel=1e-12)
-        tr = TOP.simulate(y, np.linspace(0, 0.5, 51))
+        tr = simulation.simulate(TOP, y, np.linspace(0, 0.5, 51))
         assert np.abs(tr.com_velocity).max() < 1e-12
         assert np.abs(tr.theta - th).max() < 1e-10
         assert np.allclose(tr.force, [0, 0, TOP.m * TOP.g], atol=1e-12)
@@ -132,7 +133,7 @@ def test_minimal_surface_precessions_are_stable():
     _, th = atlas.minimal_surface(TOP, D, lam)
     for Dk, lk, tk in zip(D.ravel(), lam.ravel(), th.ravel()):
         if 0 < tk < np.pi:
-            w3 = Dk / (TOP.I3 * np.sqrt(TOP.d(np.cos(tk))))
+            w3 = Dk / (TOP.I3 * np.sqrt(routh_d(TOP, np.cos(tk))))
             phid = (lk + (TOP.alpha - np.cos(tk)) * TOP.I3 * w3) / (TOP.I1 * np.sin(tk) ** 2)
             if phid != 0:
                 assert St.precession_is_stable(TOP, tk, phid, w3)

@@ -1055,5 +1055,6 @@ def _chk_final_stationary():
 
 def _vertical_triple(top, pole):
     from . import special
+    from .integrals import integrals
     y = special.vertical_rotation(top, 60.0, pole)
-    return top.integrals(y[0], y[3], y[4], y[5])
+    return integrals(top, y[0], y[3], y[4], y[5])

@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .lagrange import LagrangeTop
+from .simulation import simulate
 from .top import TippeTop
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -134,7 +135,7 @@ def limit_errors(top: TippeTop, y0: ArrayLike, t: ArrayLike, eps: ArrayLike,
     h, err = [], []
     for e in np.atleast_1d(eps):
         scaled = scale(top, e)
-        traj = scaled.simulate(y0, t)
+        traj = simulate(scaled, y0, t)
         h.append(h_of(scaled))
         err.append(max(np.abs(traj.theta - exact.theta).max(), np.abs(traj.phi - exact.phi).max(),
                        np.abs(traj.psi - exact.psi).max()))

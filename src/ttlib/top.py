@@ -5,24 +5,16 @@ of mass lies on the symmetry axis at distance :math:`\alpha R` from the
 geometric centre; :math:`I_1 = I_2` and :math:`I_3` are its principal moments
 of inertia about the centre of mass.  All quantities are in SI units.
 
-The methods of :class:`TippeTop` are thin wrappers: the physics lives in the
-modules named after what they hold (:mod:`ttlib.equations`,
-:mod:`ttlib.integrals`, :mod:`ttlib.simulation`, :mod:`ttlib.sliding`).
+This module is the ground floor of :mod:`ttlib` and imports nothing of it.
+The physics lives in the modules named after what they hold, as functions
+that take the top as their first argument, e.g.
+``separation.V(top, z, D, lam)`` or ``simulation.simulate(top, y0, t)``.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 from numbers import Real
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:  # pragma: no cover
-    from numpy.typing import ArrayLike, NDArray
-
-    from .atlas import Classification, CuspSurface
-    from .friction import FrictionNeed
-    from .simulation import Trajectory
-    from .sliding import SlidingTrajectory
 
 __all__ = ["TippeTop", "DEFAULT_TOP"]
 
@@ -123,139 +115,6 @@ class TippeTop:
             raise ValueError(f"gamma must be positive, got {gamma!r}")
         I3 = m * R**2 / beta
         return cls(m=m, R=R, alpha=alpha, I1=gamma * I3, I3=I3, g=g)
-
-    # --------------------------------------------------------------- equations
-    def vector_rhs(self, t: float, y: "ArrayLike") -> "NDArray":
-        """Right-hand side of the vector equations; see :func:`ttlib.equations.vector_rhs`."""
-        from .equations import vector_rhs
-        return vector_rhs(self, t, y)
-
-    def euler_rhs(self, t: float, y: "ArrayLike") -> "NDArray":
-        """Right-hand side of the Euler-angle equations; see :func:`ttlib.equations.euler_rhs`."""
-        from .equations import euler_rhs
-        return euler_rhs(self, t, y)
-
-    def contact_force(self, y: "ArrayLike") -> "NDArray":
-        """Contact force that keeps the top rolling; see :func:`ttlib.equations.contact_force`."""
-        from .equations import contact_force
-        return contact_force(self, y)
-
-    # --------------------------------------------------------------- integrals
-    def integrals(self, theta: "ArrayLike", theta_dot: "ArrayLike", phi_dot: "ArrayLike",
-                  omega3: "ArrayLike") -> tuple["NDArray", "NDArray", "NDArray"]:
-        """Routh's D, Jellett's λ and the energy E; see :func:`ttlib.integrals.integrals`."""
-        from .integrals import integrals
-        return integrals(self, theta, theta_dot, phi_dot, omega3)
-
-    def vector_integrals(self, y: "ArrayLike") -> tuple["NDArray", "NDArray", "NDArray"]:
-        """D, λ, E from a vector state; see :func:`ttlib.integrals.vector_integrals`."""
-        from .integrals import vector_integrals
-        return vector_integrals(self, y)
-
-    # -------------------------------------------------------------- separation
-    def d(self, z: "ArrayLike") -> "NDArray":
-        """Routh's d(z); see :func:`ttlib.integrals.routh_d`."""
-        from .integrals import routh_d
-        return routh_d(self, z)
-
-    def g_coeff(self, z: "ArrayLike") -> "NDArray":
-        """The coefficient g(z) of θ̇² in E (``top.g`` is gravity); see :func:`ttlib.separation.g_coeff`."""
-        from .separation import g_coeff
-        return g_coeff(self, z)
-
-    def V(self, z: "ArrayLike", D: "ArrayLike", lam: "ArrayLike") -> "NDArray":
-        """The effective potential V(z, D, λ); see :func:`ttlib.separation.V`."""
-        from .separation import V
-        return V(self, z, D, lam)
-
-    def turning_points(self, D, lam, E, theta0=None):
-        """θ1 ≤ θ2 of the motion with integrals (D, λ, E); see :func:`ttlib.separation.turning_points`."""
-        from .separation import turning_points
-        return turning_points(self, D, lam, E, theta0)
-
-    def nutation_period(self, D: float, lam: float, E: float, theta0: float | None = None) -> float:
-        """Period of θ(t) by quadrature; see :func:`ttlib.separation.nutation_period`."""
-        from .separation import nutation_period
-        return nutation_period(self, D, lam, E, theta0)
-
-    def precession_per_period(self, D: float, lam: float, E: float, theta0: float | None = None):
-        """Advance of φ and ψ per nutation period; see :func:`ttlib.separation.precession_per_period`."""
-        from .separation import precession_per_period
-        return precession_per_period(self, D, lam, E, theta0)
-
-    def state_from_integrals(self, D: float, lam: float, E: float, theta: float, sign: int = 1):
-        """An Euler state with integrals (D, λ, E) at θ; see :func:`ttlib.separation.state_from_integrals`."""
-        from .separation import state_from_integrals
-        return state_from_integrals(self, D, lam, E, theta, sign)
-
-    def motion_from_integrals(self, D: float, lam: float, E: float, t, **kwargs):
-        """θ(t), φ(t), ψ(t) by quadrature; see :func:`ttlib.separation.motion_from_integrals`."""
-        from .separation import motion_from_integrals
-        return motion_from_integrals(self, D, lam, E, t, **kwargs)
-
-    # -------------------------------------------------------------- the atlas
-    def minimal_surface(self, D: "ArrayLike", lam: "ArrayLike") -> tuple["NDArray", "NDArray"]:
-        """(E_min, θ_min): the minimum of V over θ, broadcasting; see :func:`ttlib.atlas.minimal_surface`."""
-        from .atlas import minimal_surface
-        return minimal_surface(self, D, lam)
-
-    def classify(self, D: "ArrayLike", lam: "ArrayLike", E: "ArrayLike") -> "Classification":
-        """The kind of motion of each triple (D, λ, E); see :func:`ttlib.atlas.classify`."""
-        from .atlas import classify
-        return classify(self, D, lam, E)
-
-    def cusp_surface(self, D: "ArrayLike", lam: "ArrayLike") -> "CuspSurface":
-        """The energy E_c(D, λ) that separates waves from loops; see :func:`ttlib.atlas.cusp_surface`."""
-        from .atlas import cusp_surface
-        return cusp_surface(self, D, lam)
-
-    def rolling_friction_need(self, D: "ArrayLike", lam: "ArrayLike", E: "ArrayLike",
-                              **kwargs) -> "FrictionNeed":
-        """Minimum normal force and smallest Coulomb coefficient of the rolling motions (D, λ, E); see :func:`ttlib.friction.friction_need`."""
-        from .friction import friction_need
-        return friction_need(self, D, lam, E, **kwargs)
-
-    def vertical_spin_threshold(self, pole: int = -1) -> float:
-        """Critical spin [rad/s] of the vertical rotation at θ = 0 (pole=+1) or π (pole=-1); see :func:`ttlib.stability.vertical_spin_threshold`."""
-        from .stability import vertical_spin_threshold
-        return vertical_spin_threshold(self, pole)
-
-    def tumbling_state(self, theta0: float) -> "NDArray":
-        """Euler state of the tumbling motion (centre of mass at rest) at θ0; see :func:`ttlib.stability.tumbling_state`."""
-        from .stability import tumbling_state
-        return tumbling_state(self, theta0)
-
-    def sliding_spin_threshold(self, pole: int = -1) -> float:
-        """|λ| at which the sliding top's vertical spin changes stability; see :func:`ttlib.asymptotics.vertical_spin_threshold`."""
-        from .asymptotics import vertical_spin_threshold
-        return vertical_spin_threshold(self, pole)
-
-    def gliding_free_states(self, theta: "ArrayLike"):
-        """φ̇, ω3, λ of the tumbling states at θ; see :func:`ttlib.asymptotics.tumbling_states`."""
-        from .asymptotics import tumbling_states
-        return tumbling_states(self, theta)
-
-    def asymptotic_inclination(self, lam: "ArrayLike") -> "NDArray":
-        """θ of the sliding top's stable asymptotic state; see :func:`ttlib.asymptotics.asymptotic_inclination`."""
-        from .asymptotics import asymptotic_inclination
-        return asymptotic_inclination(self, lam)
-
-    # -------------------------------------------------------------- simulation
-    def simulate(self, y0: "ArrayLike", t_eval: "ArrayLike", **kwargs) -> "Trajectory":
-        """Integrate a rolling motion; see :func:`ttlib.simulation.simulate`."""
-        from .simulation import simulate
-        return simulate(self, y0, t_eval, **kwargs)
-
-    def simulate_sliding(self, y0: "ArrayLike", t_eval: "ArrayLike", mu: float,
-                         **kwargs) -> "SlidingTrajectory":
-        """Integrate a rolling-and-sliding motion; see :func:`ttlib.sliding.simulate_sliding`."""
-        from .sliding import simulate_sliding
-        return simulate_sliding(self, y0, t_eval, mu, **kwargs)
-
-    def simulate_inversion(self, t: "ArrayLike", **kwargs) -> "SlidingTrajectory":
-        """The inversion from a fast spin near θ = 0; see :func:`ttlib.inversion.simulate_inversion`."""
-        from .inversion import simulate_inversion
-        return simulate_inversion(self, t, **kwargs)
 
 
 def _default_top() -> TippeTop:

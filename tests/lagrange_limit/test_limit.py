@@ -9,8 +9,11 @@ import numpy as np
 import pytest
 
 from ttlib import TippeTop
+from ttlib import equations
 from ttlib import limits as L
 from ttlib import separation as S
+from ttlib import simulation
+from ttlib.integrals import integrals
 
 EPS = (0.1, 0.05, 0.025, 0.0125)
 
@@ -41,7 +44,7 @@ def test_trajectories_converge_at_first_order_in_beta(top_name, state_name):
     betas, errors = [], []
     for eps in EPS:
         rolling = L.shrunk_top(top, eps)
-        traj = rolling.simulate(y0, t)
+        traj = simulation.simulate(rolling, y0, t)
         err = max(np.abs(traj.theta - exact.theta).max(), np.abs(traj.phi - exact.phi).max(),
                   np.abs(traj.psi - exact.psi).max())
         betas.append(rolling.beta)
@@ -63,7 +66,7 @@ def test_integrals_converge_at_first_order_in_beta(top_name):
         betas, errs = [], []
         for eps in EPS:
             rolling = L.shrunk_top(top, eps)
-            mapped = np.array(L.lagrange_integrals(rolling, *rolling.integrals(y[0], y[3], y[4], y[5])))
+            mapped = np.array(L.lagrange_integrals(rolling, *integrals(rolling, y[0], y[3], y[4], y[5])))
             scale = np.array([abs(target[0]) + abs(target[1]), abs(target[0]) + abs(target[1]), abs(target[2])])
             betas.append(rolling.beta)
             errs.append(np.max(np.abs(mapped - target) / scale))
@@ -82,7 +85,7 @@ def test_equations_of_motion_converge_at_first_order_in_beta(top_name):
         for eps in EPS:
             rolling = L.shrunk_top(top, eps)
             betas.append(rolling.beta)
-            errs.append(np.abs(rolling.euler_rhs(0.0, y) - target).max() / np.abs(target).max())
+            errs.append(np.abs(equations.euler_rhs(rolling, 0.0, y) - target).max() / np.abs(target).max())
         assert 0.9 < L.convergence_order(betas, errs) < 1.1
 
 
@@ -107,10 +110,10 @@ def test_periods_and_precession_converge():
     betas, eT, ephi = [], [], []
     for eps in EPS:
         rolling = L.shrunk_top(top, eps)
-        D, lam, Er = rolling.integrals(y0[0], y0[3], y0[4], y0[5])
+        D, lam, Er = integrals(rolling, y0[0], y0[3], y0[4], y0[5])
         betas.append(rolling.beta)
-        eT.append(abs(rolling.nutation_period(D, lam, Er, theta0=y0[0]) - T_lt) / T_lt)
-        ephi.append(abs(rolling.precession_per_period(D, lam, Er, theta0=y0[0])[0] - dphi_lt))
+        eT.append(abs(S.nutation_period(rolling, D, lam, Er, theta0=y0[0]) - T_lt) / T_lt)
+        ephi.append(abs(S.precession_per_period(rolling, D, lam, Er, theta0=y0[0])[0] - dphi_lt))
     assert 0.9 < L.convergence_order(betas, eT) < 1.1
     assert 0.9 < L.convergence_order(betas, ephi) < 1.1
 
@@ -154,8 +157,8 @@ def test_pendulum_motions_converge(kind):
     betas, errs = [], []
     for eps in EPS:
         r = L.shrunk_top(top, eps)
-        traj = r.simulate(y0, t)
-        D, lam, _ = r.integrals(y0[0], y0[3], y0[4], y0[5])
+        traj = simulation.simulate(r, y0, t)
+        D, lam, _ = integrals(r, y0[0], y0[3], y0[4], y0[5])
         assert D == 0.0 and (kind == "spherical" or lam == 0.0)
         betas.append(r.beta)
         errs.append(np.abs(traj.e3 - ref.e3).max())
@@ -171,8 +174,8 @@ def test_waves_cusps_loops_agree_in_the_limit(y0):
     lt = L.lagrange_counterpart(top)
     kind_lt = lt.nutation_kind(*lt.integrals(y0[0], y0[3], y0[4], y0[5]))[0]
     r = L.shrunk_top(top, 0.0125)
-    D, lam, E = r.integrals(y0[0], y0[3], y0[4], y0[5])
-    th1, th2 = r.turning_points(D, lam, E, theta0=y0[0])
+    D, lam, E = integrals(r, y0[0], y0[3], y0[4], y0[5])
+    th1, th2 = S.turning_points(r, D, lam, E, theta0=y0[0])
     p1, p2 = S.rates(r, th1, D, lam)[1], S.rates(r, th2, D, lam)[1]
     scale = max(abs(p1), abs(p2))
     if min(abs(p1), abs(p2)) < 1e-9 * scale:
@@ -195,10 +198,10 @@ def test_peg_limit_converges_at_first_order_in_R():
     target = np.array(lt.integrals(y0[0], y0[3], y0[4], y0[5]))
     for eps in (0.02, 0.01, 0.005, 0.0025):
         peg = L.peg_top(top, eps)
-        traj = peg.simulate(y0, t)
+        traj = simulation.simulate(peg, y0, t)
         Rs.append(peg.R)
         errs.append(np.abs(traj.e3 - exact.e3).max())
-        mapped = np.array(L.peg_integrals(peg, *peg.integrals(y0[0], y0[3], y0[4], y0[5])))
+        mapped = np.array(L.peg_integrals(peg, *integrals(peg, y0[0], y0[3], y0[4], y0[5])))
         ierrs.append(np.max(np.abs(mapped - target) / np.abs(target)))
     assert 0.9 < L.convergence_order(Rs, errs) < 1.1
     assert 0.9 < L.convergence_order(Rs, ierrs) < 1.1
