@@ -91,7 +91,7 @@ def test_threshold_is_root_on_imaginary_axis(params):
 def test_stability_changes_at_threshold(top, mu, pole):
     """Largest real part < 0 just on the stable side of lambda_+- and > 0 just on the other side."""
     assume(inverting(top))
-    lt = A.vertical_spin_threshold(top, pole)
+    lt = A.vertical_spin_lambda_threshold(top, pole)
     rates = []
     for f in (0.97, 1.03):
         omega3 = f * lt / ((1 - pole * top.alpha) * top.I3) * pole
@@ -121,7 +121,7 @@ def test_vectorised_eigenvalues_equal_scalar_ones():
 
 def test_thresholds_infinite_outside_the_inverting_range():
     t1 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=0.6 * 8e-6, I3=8e-6)   # gamma < 1 - alpha
-    assert A.vertical_spin_threshold(t1, 1) == np.inf
+    assert A.vertical_spin_lambda_threshold(t1, 1) == np.inf
     t2 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=1.4 * 8e-6, I3=8e-6)   # gamma > 1 + alpha
     assert A.inverted_spin_threshold(t2) == np.inf
     # no change of stability: theta = 0 stays stable, theta = pi unstable, at all spins
@@ -136,7 +136,7 @@ def test_thresholds_infinite_outside_the_inverting_range():
 def test_threshold_against_sliding_simulation(pole, f, mu, t_end, stable):
     """Tilted 0.02 rad off the vertical spin: the tilt dies out on the stable side and grows on the other."""
     top = DEFAULT_TOP
-    lam = f * A.vertical_spin_threshold(top, pole)
+    lam = f * A.vertical_spin_lambda_threshold(top, pole)
     (tr,) = A.perturbed_vertical_spins(top, pole, [lam], 0.02, np.linspace(0, t_end, 401), mu,
                                        rtol=1e-10, atol=1e-12)
     assert np.isclose(tr.lam[0], lam, rtol=1e-12)
@@ -241,7 +241,7 @@ def test_tumbling_decay_rate_against_simulation():
 def test_tumbling_branch_joins_the_thresholds():
     top = DEFAULT_TOP
     _, _, lam = A.tumbling_states(top, np.array([0.0, np.pi]))
-    assert np.isclose(lam[0], A.vertical_spin_threshold(top, 1), rtol=1e-12)
+    assert np.isclose(lam[0], A.vertical_spin_lambda_threshold(top, 1), rtol=1e-12)
     assert np.isclose(lam[1], A.inverted_spin_threshold(top), rtol=1e-12)
     th = A.tumbling_inclination(top, 0.5 * (lam[0] + lam[1]))
     assert np.isclose(A.tumbling_states(top, th)[2], 0.5 * (lam[0] + lam[1]), rtol=1e-12)
@@ -255,9 +255,9 @@ def test_asymptotic_inclination_against_long_simulation():
     pred = A.asymptotic_inclination(top, lam[0])
     assert 0 < pred < np.pi
     assert abs(th_end[0] - pred) < 1e-3
-    assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_threshold(top, 1)) == 0.0
+    assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_lambda_threshold(top, 1)) == 0.0
     assert A.asymptotic_inclination(top, 2 * A.inverted_spin_threshold(top)) == np.pi
-    lams = np.array([[0.5, 1.0], [2.0, 10.0]]) * A.vertical_spin_threshold(top, 1)
+    lams = np.array([[0.5, 1.0], [2.0, 10.0]]) * A.vertical_spin_lambda_threshold(top, 1)
     vec = A.asymptotic_inclination(top, lams)
     assert vec.shape == (2, 2)
     assert all(vec[i] == A.asymptotic_inclination(top, lams[i]) for i in np.ndindex(2, 2))
@@ -313,7 +313,7 @@ def test_errors():
     with pytest.raises(ValueError, match="pole must be"):
         A.linearised_sliding_eigenvalues(top, 10.0, 0, 0.3)
     with pytest.raises(ValueError, match="pole must be"):
-        A.vertical_spin_threshold(top, True)
+        A.vertical_spin_lambda_threshold(top, True)
     with pytest.raises(ValueError, match="mu must be"):
         A.linearised_sliding_matrix(top, 10.0, 1, -1.0)
     with pytest.raises(ValueError, match="theta must lie strictly"):

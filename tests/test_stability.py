@@ -69,12 +69,12 @@ def test_eigenvalues_cross_at_threshold(top, scale):
     above = np.linalg.eigvals(St.vertical_spin_jacobian(top, 1.02 * wc, -1))
     assert below.real.max() > 1e-3 * rate
     assert np.abs(above.real).max() < 1e-6 * rate
-    assert not St.vertical_spin_stable(top, 0.98 * wc) and St.vertical_spin_stable(top, 1.02 * wc)
+    assert not St.vertical_spin_stable(top, 0.98 * wc, -1) and St.vertical_spin_stable(top, 1.02 * wc, -1)
     # theta = 0: stable for every spin
     north = np.linalg.eigvals(St.vertical_spin_jacobian(top, scale * wc, 1))
     assert np.abs(north.real).max() < 1e-6 * rate
     assert St.vertical_spin_stable(top, scale * wc, 1)
-    ev = St.vertical_spin_eigenvalues(top, 0.98 * wc)
+    ev = St.vertical_spin_eigenvalues(top, 0.98 * wc, -1)
     assert np.allclose(np.sort(np.abs(ev.real)), np.sort(np.abs(below.real)), rtol=1e-5, atol=1e-9 * rate)
 
 
@@ -92,7 +92,7 @@ def test_lagrange_limit_of_threshold():
 def test_inverted_spin_by_simulation(factor, stays):
     """Tilted by 1e-3 rad: above the threshold the axis stays within a few 1e-3 of pi for 4 s, below it leaves."""
     wc = St.vertical_spin_threshold(TOP, -1)
-    tr = St.perturbed_vertical_spin(TOP, factor * wc, np.linspace(0, 4, 2001), tilt=1e-3)
+    tr = St.perturbed_vertical_spin(TOP, factor * wc, np.linspace(0, 4, 2001), -1, tilt=1e-3)
     dev = np.pi - tr.theta
     if stays:
         assert dev.max() < 1e-2
@@ -145,7 +145,7 @@ def test_errors():
     with pytest.raises(ValueError, match="pole must be"):
         St.vertical_spin_characteristic(2)
     with pytest.raises(ValueError, match="omega3 must be finite"):
-        St.vertical_spin_jacobian(TOP, np.inf)
+        St.vertical_spin_jacobian(TOP, np.inf, -1)
     with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
         St.tumbling_phi_dot(TOP, 0.0)
     top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.1, beta=2.5, gamma=1.5)
@@ -154,7 +154,7 @@ def test_errors():
     with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
         St.precession_jacobian(TOP, np.pi, 1.0, 1.0)
     with pytest.raises(ValueError, match=r"tilt must lie in \(0, pi/2\)"):
-        St.perturbed_vertical_spin(TOP, 30.0, [0, 1], tilt=0.0)
+        St.perturbed_vertical_spin(TOP, 30.0, [0, 1], -1, tilt=0.0)
 
 
 def test_tumbling_integrals_vectorised():

@@ -62,7 +62,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sliding_eigenvalues",
            "pole_wobble_period", "growth_rate", "perturbed_vertical_spins", "final_inclinations",
-           "vertical_spin_lambda", "vertical_spin_threshold", "inverted_spin_threshold",
+           "vertical_spin_lambda", "vertical_spin_lambda_threshold", "inverted_spin_threshold",
            "tumbling_states", "tumbling_inclination", "tumbling_eigenvalues", "tumbling_growth_rate", "asymptotic_inclination", "vertical_spin_state"]
 
 
@@ -227,7 +227,7 @@ def vertical_spin_lambda(top: "TippeTop", omega3: ArrayLike, pole: int) -> NDArr
     return -(top.alpha - pole) * top.I3 * np.asarray(omega3, dtype=float)
 
 
-def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
+def vertical_spin_lambda_threshold(top: "TippeTop", pole: int) -> float:
     r"""The |λ| [kg m²/s] at which the vertical spin at a pole changes stability.
 
     :math:`\lambda_+ = \sqrt{mgR\alpha I_3(1-\alpha)^4/(\gamma-1+\alpha)}` (θ = 0,
@@ -245,7 +245,7 @@ def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
 
 def inverted_spin_threshold(top: "TippeTop") -> float:
     r"""Rutstam's threshold :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}` [kg m²/s] (θ = π stable above)."""
-    return vertical_spin_threshold(top, -1)
+    return vertical_spin_lambda_threshold(top, -1)
 
 
 def vertical_spin_state(top: "TippeTop", pole: int, lam: float, tilt: float) -> NDArray:
@@ -392,7 +392,7 @@ def tumbling_inclination(top: "TippeTop", lam: float) -> float:
     """
     _check_inverting(top)
     lam = abs(float(lam))
-    lo, hi = vertical_spin_threshold(top, 1), vertical_spin_threshold(top, -1)
+    lo, hi = vertical_spin_lambda_threshold(top, 1), vertical_spin_lambda_threshold(top, -1)
     if not lo < lam < hi:
         raise ValueError(f"|lam| = {lam:.6g} is outside ({lo:.6g}, {hi:.6g}): no tumbling state")
     grid = np.linspace(0.0, np.pi, 2001)
@@ -411,7 +411,7 @@ def asymptotic_inclination(top: "TippeTop", lam: ArrayLike) -> NDArray:
     lam = np.abs(np.asarray(lam, dtype=float))
     if not np.all(np.isfinite(lam)):
         raise ValueError("lam must be finite")
-    lo, hi = vertical_spin_threshold(top, 1), vertical_spin_threshold(top, -1)
+    lo, hi = vertical_spin_lambda_threshold(top, 1), vertical_spin_lambda_threshold(top, -1)
     out = np.where(lam <= lo, 0.0, np.pi)
     flat = out.reshape(-1)
     for i, x in enumerate(lam.reshape(-1)):

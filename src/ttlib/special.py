@@ -32,7 +32,7 @@ def _angle(name: str, theta: float, open_interval: bool = True) -> float:
     return theta
 
 
-def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
+def vertical_rotation(top: "TippeTop", omega3: float, pole: int) -> NDArray:
     r"""The vertical rotation with spin ω3 [rad/s] at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
 
     Its integrals are :math:`D = I_3\omega_3\sqrt{d(\pm1)}`, :math:`\lambda = -(\alpha\mp1)I_3\omega_3`,

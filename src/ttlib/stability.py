@@ -121,7 +121,7 @@ def vertical_spin_characteristic(pole: int) -> dict:
 
 
 @lru_cache(maxsize=None)
-def vertical_spin_threshold_symbolic(pole: int = -1) -> sp.Expr:
+def vertical_spin_threshold_symbolic(pole: int) -> sp.Expr:
     r"""The critical :math:`\omega_3^2` of the vertical spin from :func:`vertical_spin_characteristic`.
 
     The discriminant condition :math:`p^2 - 4q = 0` with :math:`p > 0`, solved
@@ -142,7 +142,7 @@ def vertical_spin_threshold_symbolic(pole: int = -1) -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def vertical_spin_energy_criterion(pole: int = -1) -> dict:
+def vertical_spin_energy_criterion(pole: int) -> dict:
     r""":math:`\partial^2_\theta V` at the pole on its vertical-ratio line, from :func:`ttlib.symbolic.separation`.
 
     On the line :math:`D = I_3\omega_3\sqrt{d(\sigma)}`, :math:`\lambda = -(\alpha - \sigma)I_3\omega_3`
@@ -194,7 +194,7 @@ def _KJ(top: "TippeTop", pole: int) -> tuple[float, float]:
     return top.I1 + mR2 * (top.alpha - pole) ** 2, top.I3 + mR2 * (1.0 - pole * top.alpha)
 
 
-def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int = -1):
+def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int):
     r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` [1/s², 1/s⁴] (closed form of the module docstring).
 
     Vectorised over ``omega3`` [rad/s].
@@ -205,7 +205,7 @@ def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int = -1):
     return (J**2 * omega3**2 + 2 * pole * G * K) / K**2, (G / K) ** 2
 
 
-def vertical_spin_threshold(top: "TippeTop", pole: int = -1) -> float:
+def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
     r"""The critical spin :math:`\omega_c` [rad/s] above which the vertical spin at ``pole`` is spectrally stable.
 
     :math:`\omega_c = 2\sqrt{mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}/(I_3 + mR^2(1+\alpha))` at θ = π
@@ -218,7 +218,7 @@ def vertical_spin_threshold(top: "TippeTop", pole: int = -1) -> float:
     return float(2.0 * np.sqrt(top.mgR * top.alpha * K) / J)
 
 
-def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int = -1, h: float = 1e-6) -> NDArray:
+def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int, h: float = 1e-6) -> NDArray:
     r"""Jacobian of :func:`ttlib.equations.vector_rhs` at the vertical spin, numerically, 4×4.
 
     Central differences in :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)` (with
@@ -241,7 +241,7 @@ def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int = -1, h: fl
     return J
 
 
-def vertical_spin_eigenvalues(top: "TippeTop", omega3, pole: int = -1) -> NDArray:
+def vertical_spin_eigenvalues(top: "TippeTop", omega3, pole: int) -> NDArray:
     r"""The four eigenvalues [1/s] of the linearised vertical spin, from the closed-form :math:`s^4 + ps^2 + q`.
 
     Vectorised over ``omega3``: returns shape ``omega3.shape + (4,)``,
@@ -267,7 +267,7 @@ def _discriminant(top: "TippeTop", omega3, pole: int):
     return jw2 * (jw2 + 4 * pole * top.mgR * top.alpha * K) / K**4
 
 
-def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int = -1) -> bool:
+def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int) -> bool:
     r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`."""
     pole = _pole(pole)
     p, _ = vertical_spin_coefficients(top, float(omega3), pole)
@@ -351,7 +351,7 @@ def precession_is_stable(top: "TippeTop", theta0: float, phi_dot: float, omega3:
 
 
 # ----------------------------------------------------------------------------- check by simulation
-def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int = -1, tilt: float = 1e-3):
+def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int, tilt: float = 1e-3):
     r"""Simulate the vertical spin at ``pole`` with spin ω3 [rad/s] started with the axis tilted by ``tilt`` [rad].
 
     Initial Euler state :math:`(\theta_{\rm pole} \mp {\rm tilt}, 0, 0, 0, 0, \omega_3)`
