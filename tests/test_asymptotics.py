@@ -238,6 +238,23 @@ def test_tumbling_decay_rate_against_simulation():
     assert abs(tr.theta[-1] - A.asymptotic_inclination(top, tr.lam[0])) < 1e-3
 
 
+@settings(max_examples=40)
+@given(tops(), st.floats(0.0, np.pi))
+def test_tumbling_states_closed_form(top, theta):
+    """tumbling_states (from stability.tumbling_rates and the integrals) against the closed forms
+    phi_dot^2 = mgR alpha / (I3 (alpha + (gamma - 1) cos theta)), lambda = phi_dot (I1 sin^2 + I3 (alpha - cos)^2)."""
+    phid, w3, lam = A.tumbling_states(top, theta)
+    c, s = np.cos(theta), np.sin(theta)
+    den = top.I3 * (top.alpha + (top.gamma - 1.0) * c)
+    if den <= 0:
+        assert np.isnan(phid) and np.isnan(w3) and np.isnan(lam)
+        return
+    ref = np.sqrt(top.mgR * top.alpha / den)
+    assert phid == pytest.approx(ref, rel=1e-12)
+    assert w3 == pytest.approx(ref * (c - top.alpha), rel=1e-12, abs=1e-12 * ref)
+    assert lam == pytest.approx(ref * (top.I1 * s**2 + top.I3 * (top.alpha - c) ** 2), rel=1e-11)
+
+
 def test_tumbling_branch_joins_the_thresholds():
     top = DEFAULT_TOP
     _, _, lam = A.tumbling_states(top, np.array([0.0, np.pi]))

@@ -11,7 +11,7 @@ from hypothesis import given, settings, strategies as st
 
 from conftest import tops
 from ttlib import DEFAULT_TOP, TippeTop
-from ttlib import atlas, special, stability as St, symbolic as Sy
+from ttlib import asymptotics, atlas, special, stability as St, symbolic as Sy
 from ttlib import simulation
 from ttlib.integrals import integrals, routh_d
 from ttlib.separation import g_coeff
@@ -169,8 +169,12 @@ def test_tumbling_integrals_vectorised():
     assert np.isnan(St.tumbling_integrals(top, 2.5)[0])
     with pytest.raises(ValueError, match="sign must be"):
         St.tumbling_integrals(TOP, 1.0, 0)
-    with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
+    with pytest.raises(ValueError, match=r"theta must lie in \[0, pi\]"):
         St.tumbling_integrals(TOP, [1.0, 3.5])
+    # the family's domain includes the poles, where it ends on the vertical spins at lambda_+- (asymptotics)
+    _, lam_ends, _ = St.tumbling_integrals(TOP, [0.0, np.pi])
+    assert np.allclose(lam_ends, [asymptotics.vertical_spin_lambda_threshold(TOP, 1),
+                                  asymptotics.vertical_spin_lambda_threshold(TOP, -1)], rtol=1e-12)
 
 
 @given(tops())

@@ -56,6 +56,9 @@ import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from .integrals import integrals
+from .stability import tumbling_rates
+
 if TYPE_CHECKING:  # pragma: no cover
     from .sliding import SlidingTrajectory
     from .top import TippeTop
@@ -280,7 +283,10 @@ def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray
        \lambda = \dot\varphi[I_1\sin^2\theta + I_3(\alpha-\cos\theta)^2],
 
     with :math:`\dot\psi = -\alpha\dot\varphi`, :math:`\dot\theta = 0` (the branch
-    φ̇ > 0, λ > 0; the mirror branch has all signs reversed).  Vectorised.
+    φ̇ > 0, λ > 0; the mirror branch has all signs reversed).  These are the
+    rolling tumbling motions: φ̇ and ω3 from :func:`ttlib.stability.tumbling_rates`
+    (its domain θ ∈ [0, π] and error policy), λ from
+    :func:`ttlib.integrals.integrals`.  Vectorised.
 
     Returns
     -------
@@ -290,14 +296,8 @@ def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray
         [kg m²/s].
     """
     th = np.asarray(theta, dtype=float)
-    if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
-        raise ValueError("theta must lie in [0, pi]")
-    c = np.cos(th)
-    den = top.I3 * (top.alpha + (top.gamma - 1.0) * c)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        phid = np.where(den > 0, np.sqrt(top.mgR * top.alpha / np.where(den > 0, den, 1.0)), np.nan)
-    w3 = phid * (c - top.alpha)
-    lam = phid * (top.I1 * np.sin(th) ** 2 + top.I3 * (top.alpha - c) ** 2)
+    phid, w3 = tumbling_rates(top, th)
+    _, lam, _ = integrals(top, th, 0.0, phid, w3)
     return phid, w3, lam
 
 

@@ -35,7 +35,9 @@ linearises the coordinate equations numerically instead; two eigenvalues vanish
 :math:`\omega_3 = -\dot\varphi(\alpha - \cos\theta_0)`; inserted into the
 precession condition :math:`P\dot\varphi^2 - Q\omega_3\dot\varphi = mgR\alpha`
 (:func:`ttlib.special.precession_omega3`) it gives
-:math:`\dot\varphi^2 = mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha - \cos\theta_0))`.
+:math:`\dot\varphi^2 = mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha - \cos\theta_0))`
+(:func:`tumbling_rates`, the one computation of the tumbling motions; its
+docstring states their domain and error policy).
 The contact force of a tumbling motion is mg ẑ: it needs no friction at all.
 """
 from __future__ import annotations
@@ -45,7 +47,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import sympy as sp
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from . import symbolic as Sy
 from .equations import euler_rhs, vector_rhs
@@ -55,7 +57,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "vertical_spin_energy_criterion",
            "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
-           "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_phi_dot", "tumbling_state",
+           "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_rates", "tumbling_phi_dot", "tumbling_state",
            "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin", "tumbling_integrals"]
 
 
@@ -275,11 +277,47 @@ def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int) -> bool:
 
 
 # ----------------------------------------------------------------------------- tumbling
-def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
-    r"""The azimuthal rate φ̇ > 0 [rad/s] of the tumbling motion (centre of mass at rest) at θ0.
+def tumbling_rates(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray]:
+    r"""φ̇ > 0 and ω3 [rad/s] of the tumbling motions (centre of mass at rest) at inclinations θ, vectorised.
 
-    :math:`\dot\varphi^2 = mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha-\cos\theta_0))`, with
-    :math:`\omega_3 = -\dot\varphi(\alpha-\cos\theta_0)`; the motion with −φ̇, −ω3 is its mirror image.
+    .. math::
+
+       \dot\varphi = \sqrt{\frac{mgR\alpha}{I_1\cos\theta + I_3(\alpha-\cos\theta)}},\qquad
+       \omega_3 = -\dot\varphi(\alpha-\cos\theta),
+
+    :math:`\dot\theta = 0`, :math:`\dot\psi = -\alpha\dot\varphi`; the motion with
+    −φ̇, −ω3 is its mirror image.  This is the one computation of the tumbling
+    motions; :func:`tumbling_phi_dot`, :func:`tumbling_state`,
+    :func:`tumbling_integrals` and :func:`ttlib.asymptotics.tumbling_states`
+    use it.
+
+    Domain and errors (the same for every tumbling function): the family is
+    parametrised by θ ∈ [0, π] (at the poles it ends on the vertical spins);
+    θ outside [0, π] or not finite raises ``ValueError``.  Where
+    :math:`I_1\cos\theta + I_3(\alpha-\cos\theta) \le 0` there is no tumbling
+    motion: the vectorised functions (this one, :func:`tumbling_integrals`,
+    :func:`ttlib.asymptotics.tumbling_states`) return NaN there, the functions
+    that return one motion (:func:`tumbling_phi_dot`, :func:`tumbling_state`,
+    :func:`ttlib.asymptotics.tumbling_eigenvalues`) raise ``ValueError``, and
+    also require 0 < θ < π, where the Euler-angle state is regular.
+
+    Returns
+    -------
+    phi_dot, omega3 : ndarray
+        [rad/s], with the shape of ``theta``.
+    """
+    th = np.asarray(theta, dtype=float)
+    if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
+        raise ValueError("theta must lie in [0, pi]")
+    c = np.cos(th)
+    den = top.I1 * c + top.I3 * (top.alpha - c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        phd = np.where(den > 0, np.sqrt(top.mgR * top.alpha / np.where(den > 0, den, 1.0)), np.nan)
+    return phd, -phd * (top.alpha - c)
+
+
+def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
+    r"""The azimuthal rate φ̇ > 0 [rad/s] of the tumbling motion at θ0 (:func:`tumbling_rates`).
 
     Raises
     ------
@@ -290,18 +328,26 @@ def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
     theta0 = float(theta0)
     if not (np.isfinite(theta0) and 0.0 < theta0 < np.pi):
         raise ValueError(f"theta0 must lie strictly between 0 and pi, got {theta0!r}")
-    c = np.cos(theta0)
-    den = top.I1 * c + top.I3 * (top.alpha - c)
-    if den <= 0.0:
+    phd, _ = tumbling_rates(top, theta0)
+    if np.isnan(phd):
+        c = np.cos(theta0)
+        den = top.I1 * c + top.I3 * (top.alpha - c)
         raise ValueError(f"no tumbling motion at theta0 = {theta0:.6g}: I1 cos(theta0) + I3 (alpha - cos(theta0)) "
                          f"= {den:.6g} is not positive")
-    return float(np.sqrt(top.mgR * top.alpha / den))
+    return float(phd)
 
 
 def tumbling_state(top: "TippeTop", theta0: float) -> NDArray:
-    """Euler state ``(theta0, 0, 0, 0, phi_dot, omega3)`` of the tumbling motion at θ0 (:func:`tumbling_phi_dot`)."""
-    phd = tumbling_phi_dot(top, theta0)
-    return np.array([float(theta0), 0.0, 0.0, 0.0, phd, -phd * (top.alpha - np.cos(theta0))])
+    """Euler state ``(theta0, 0, 0, 0, phi_dot, omega3)`` of the tumbling motion at θ0 (:func:`tumbling_rates`).
+
+    Raises
+    ------
+    ValueError
+        As :func:`tumbling_phi_dot`.
+    """
+    tumbling_phi_dot(top, theta0)
+    phd, w3 = tumbling_rates(top, float(theta0))
+    return np.array([float(theta0), 0.0, 0.0, 0.0, float(phd), float(w3)])
 
 
 # ----------------------------------------------------------------------------- precessions
@@ -370,11 +416,12 @@ def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int, t
     return simulate(top, np.array([theta0, 0.0, 0.0, 0.0, 0.0, float(omega3)]), t_eval)
 
 
-def tumbling_integrals(top: "TippeTop", theta0, sign: int = 1):
-    r"""(D, λ, E) of the tumbling motions at the inclinations ``theta0`` [rad] (vectorised).
+def tumbling_integrals(top: "TippeTop", theta: ArrayLike, sign: int = 1):
+    r"""(D, λ, E) of the tumbling motions at the inclinations ``theta`` [rad] (vectorised).
 
-    ``sign=+1`` for φ̇ > 0 (:func:`tumbling_phi_dot`), ``-1`` for the mirror image.
-    Inclinations without a tumbling motion give NaN.
+    ``sign=+1`` for φ̇ > 0 (:func:`tumbling_rates`), ``-1`` for the mirror image.
+    θ ∈ [0, π]; inclinations without a tumbling motion give NaN (the policy of
+    :func:`tumbling_rates`).
 
     Returns
     -------
@@ -386,11 +433,6 @@ def tumbling_integrals(top: "TippeTop", theta0, sign: int = 1):
     from .integrals import integrals
     if sign not in (1, -1):
         raise ValueError(f"sign must be +1 or -1, got {sign!r}")
-    th = np.asarray(theta0, dtype=float)
-    if np.any(~np.isfinite(th) | (th <= 0) | (th >= np.pi)):
-        raise ValueError("theta0 must lie strictly between 0 and pi")
-    c = np.cos(th)
-    den = top.I1 * c + top.I3 * (top.alpha - c)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        phd = sign * np.sqrt(np.where(den > 0, top.mgR * top.alpha / den, np.nan))
-    return integrals(top, th, 0.0, phd, -phd * (top.alpha - c))
+    th = np.asarray(theta, dtype=float)
+    phd, w3 = tumbling_rates(top, th)
+    return integrals(top, th, 0.0, sign * phd, sign * w3)
