@@ -20,14 +20,24 @@ constraint then pins the contact point, and the top tends to the Lagrange top
 with :math:`I_1 + ml^2` (the moment about the pivot), :math:`I_3` and
 :math:`Mgl = -mgl` (:func:`peg_counterpart`); corrections are of first order
 in :math:`R/l`.
+
+**The series in ε** (sympy, the book's chapter 5): :func:`small_sphere_acceleration_orders`
+(the accelerations differ from the Lagrange top's at :math:`O(\varepsilon^2)`),
+:func:`small_sphere_integral_residuals` (the map of :func:`lagrange_integrals`
+holds at orders ε⁰ and ε¹) and :func:`peg_energy_residual` (E of the peg limit is
+the Lagrange top's energy).
 """
 from __future__ import annotations
 
+import math
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
+import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
+from . import symbolic as Sy
 from .lagrange import LagrangeTop
 from .simulation import simulate
 from .top import TippeTop
@@ -36,7 +46,9 @@ if TYPE_CHECKING:  # pragma: no cover
     pass
 
 __all__ = ["shrunk_top", "lagrange_counterpart", "lagrange_integrals",
-           "peg_top", "peg_counterpart", "peg_integrals", "convergence_order", "limit_errors"]
+           "peg_top", "peg_counterpart", "peg_integrals", "convergence_order", "limit_errors",
+           "EPSILON", "PEG_LENGTH", "small_sphere_scaling", "peg_scaling", "lagrange_accelerations",
+           "small_sphere_acceleration_orders", "small_sphere_integral_residuals", "peg_energy_residual"]
 
 
 def _eps(eps: float) -> float:
@@ -140,3 +152,109 @@ def limit_errors(top: TippeTop, y0: ArrayLike, t: ArrayLike, eps: ArrayLike,
         err.append(max(np.abs(traj.theta - exact.theta).max(), np.abs(traj.phi - exact.phi).max(),
                        np.abs(traj.psi - exact.psi).max()))
     return np.array(h), np.array(err)
+
+
+# ----------------------------------------------------------------------------- the limits in sympy
+#: The small parameter ε of both limits (sympy symbol).
+EPSILON = sp.Symbol("epsilon", positive=True)
+#: The length l = αR of the peg limit (sympy symbol).
+PEG_LENGTH = sp.Symbol("l", positive=True)
+
+
+def small_sphere_scaling() -> dict:
+    r"""The substitution :math:`R\to\varepsilon R`, :math:`g\to g/\varepsilon` of the small-sphere limit, in the symbols of :mod:`ttlib.symbolic`."""
+    return {Sy.R: EPSILON * Sy.R, Sy.g: Sy.g / EPSILON}
+
+
+def peg_scaling() -> dict:
+    r"""The substitution :math:`R\to\varepsilon R`, :math:`\alpha\to l/(\varepsilon R)` of the peg limit (l = αR kept)."""
+    return {Sy.R: EPSILON * Sy.R, Sy.alpha: PEG_LENGTH / (EPSILON * Sy.R)}
+
+
+def lagrange_accelerations() -> dict:
+    r"""The Lagrange top's Euler–Lagrange equations solved for the accelerations, in sympy.
+
+    With :math:`Mgl = -\alpha mgR` (the counterpart of :func:`lagrange_counterpart`):
+    :math:`\ddot\theta = (I_1\dot\varphi^2 sc - I_3\omega_3\dot\varphi s + Mgl\,s)/I_1`,
+    :math:`\ddot\varphi = (I_3\omega_3\dot\theta - 2I_1\dot\varphi\dot\theta c)/(I_1 s)`,
+    :math:`\dot\omega_3 = 0`, in the symbols ``(theta, theta_dot, phi_dot, omega3)`` of
+    :func:`ttlib.symbolic.euler_accelerations` (key ``"symbols"``).
+    """
+    th, thd, phd, w3 = Sy.euler_accelerations()["symbols"]
+    s, c = sp.sin(th), sp.cos(th)
+    Mgl = -Sy.alpha * Sy.m * Sy.g * Sy.R
+    return {
+        "theta_ddot": (Sy.I1 * phd**2 * s * c - Sy.I3 * w3 * phd * s + Mgl * s) / Sy.I1,
+        "phi_ddot": (Sy.I3 * w3 * thd - 2 * Sy.I1 * phd * thd * c) / (Sy.I1 * s),
+        "omega3_dot": sp.Integer(0),
+        "symbols": (th, thd, phd, w3),
+    }
+
+
+@lru_cache(maxsize=None)
+def small_sphere_acceleration_orders() -> dict:
+    r"""The order in ε at which the rolling top's accelerations differ from the Lagrange top's.
+
+    The difference of :func:`ttlib.symbolic.euler_accelerations` and
+    :func:`lagrange_accelerations` under :func:`small_sphere_scaling`, expanded
+    to :math:`O(\varepsilon^3)`: the lowest power of ε in it.
+
+    Returns
+    -------
+    dict
+        ``"theta_ddot"``, ``"phi_ddot"``, ``"omega3_dot"`` -> int (``inf`` if the
+        expansion vanishes).
+    """
+    acc, lt = Sy.euler_accelerations(), lagrange_accelerations()
+    scaling = small_sphere_scaling()
+    out = {}
+    for k in ("theta_ddot", "phi_ddot", "omega3_dot"):
+        diff = (acc[k] - lt[k]).subs(scaling, simultaneous=True)
+        lead = sp.simplify(sp.series(diff, EPSILON, 0, 3).removeO())
+        out[k] = sp.Poly(sp.numer(sp.together(lead)), EPSILON).monoms()[-1][0] if lead != 0 else math.inf
+    return out
+
+
+@lru_cache(maxsize=None)
+def small_sphere_integral_residuals() -> dict:
+    r"""The ε⁰ and ε¹ terms of the differences between the integrals and the Lagrange top's, in the small-sphere limit.
+
+    :math:`D/\sqrt\gamma - L_3` and :math:`\lambda + \alpha D/\sqrt\gamma - L_z`, with
+    :math:`L_3 = I_3\omega_3`, :math:`L_z = I_1\dot\varphi\sin^2\theta + I_3\omega_3\cos\theta`
+    (the map of :func:`lagrange_integrals`), under :func:`small_sphere_scaling`,
+    expanded to :math:`O(\varepsilon^2)`; both vanish.
+
+    Returns
+    -------
+    dict
+        ``"D/sqrt(gamma) - L3"``, ``"lambda + alpha D/sqrt(gamma) - Lz"`` -> sympy expression.
+    """
+    ex = Sy.integral_expressions()
+    D_, lam_ = ex["D"], ex["lambda"]
+    gamma = Sy.I1 / Sy.I3
+    L3_lt = Sy.I3 * Sy.omega3
+    Lz_lt = Sy.I1 * sp.diff(Sy.phi, Sy.t) * sp.sin(Sy.theta) ** 2 + Sy.I3 * Sy.omega3 * sp.cos(Sy.theta)
+    checks = {
+        "D/sqrt(gamma) - L3": D_ / sp.sqrt(gamma) - L3_lt,
+        "lambda + alpha D/sqrt(gamma) - Lz": lam_ + Sy.alpha * D_ / sp.sqrt(gamma) - Lz_lt,
+    }
+    scaling = small_sphere_scaling()
+    return {name: sp.simplify(sp.series(sp.simplify(expr.subs(scaling, simultaneous=True)), EPSILON, 0, 2).removeO())
+            for name, expr in checks.items()}
+
+
+@lru_cache(maxsize=None)
+def peg_energy_residual() -> sp.Expr:
+    r"""E in the peg limit (ε → 0, :func:`peg_scaling`) minus the Lagrange top's energy, simplified (it is 0).
+
+    The Lagrange top has :math:`I_1 + ml^2`, :math:`I_3`, :math:`Mgl = -mgl`
+    (:func:`peg_counterpart`):
+    :math:`E_{LT} = \tfrac12(I_1+ml^2)(\dot\theta^2 + \dot\varphi^2\sin^2\theta) + \tfrac12 I_3\omega_3^2 - mgl\cos\theta`.
+    """
+    E_ = Sy.integral_expressions()["E"]
+    l = PEG_LENGTH
+    E_peg = sp.series(sp.expand(E_.subs(peg_scaling(), simultaneous=True)), EPSILON, 0, 1).removeO()
+    E_lagrange = (sp.Rational(1, 2) * (Sy.I1 + Sy.m * l**2) * (sp.diff(Sy.theta, Sy.t) ** 2
+                  + sp.diff(Sy.phi, Sy.t) ** 2 * sp.sin(Sy.theta) ** 2)
+                  + sp.Rational(1, 2) * Sy.I3 * Sy.omega3**2 - Sy.m * Sy.g * l * sp.cos(Sy.theta))
+    return sp.simplify(E_peg - E_lagrange)
