@@ -66,7 +66,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["symbolic_linearisation", "linearised_sliding_matrix", "linearised_sliding_eigenvalues",
            "pole_wobble_period", "growth_rate", "perturbed_vertical_spins", "final_inclinations",
            "vertical_spin_lambda", "vertical_spin_lambda_threshold", "inverted_spin_threshold",
-           "tumbling_states", "tumbling_inclination", "tumbling_eigenvalues", "tumbling_growth_rate", "asymptotic_inclination", "vertical_spin_state"]
+           "tumbling_states", "tumbling_inclination", "tumbling_eigenvalues", "tumbling_growth_rate", "asymptotic_inclination", "vertical_spin_state",
+           "sliding_conservation_identities", "tumbling_symbolic", "vertical_spin_crossings"]
 
 
 def _check_pole(pole: int) -> int:
@@ -474,3 +475,95 @@ def final_inclinations(top: "TippeTop", omega3: ArrayLike, mu: float, t_end: flo
         lam[i] = tr.lam[0]
         th[i] = tr.theta[-1] if tr.t[-1] == t_end else np.nan
     return lam, th
+
+
+# ----------------------------------------------------------------------------- the derivations in sympy
+def sliding_conservation_identities() -> dict[str, sp.Expr]:
+    r"""Jellett's integral and the energy balance of the sliding top, as sympy identities.
+
+    With :math:`a = R(\alpha\hat 3 - \hat z)`, :math:`L = I_1\omega + (I_3-I_1)(\omega\cdot\hat 3)\hat 3`,
+    a contact force F and the velocity v of the centre of mass (all components
+    free symbols): :math:`\frac{d}{dt}(L\cdot a) = (a\times F)\cdot a + L\cdot(R\alpha\,\omega\times\hat 3)`
+    and :math:`\dot E - F\cdot v_A` with :math:`v_A = v + \omega\times a`, expanded.
+    Both vanish: λ is conserved and :math:`\dot E = F\cdot v_A` for any force at the contact point.
+
+    Returns
+    -------
+    dict
+        ``"d(L.a)/dt"``, ``"dE/dt - F.v_A"`` -> sympy expression (0).
+    """
+    w_ = sp.Matrix(sp.symbols("omega_1:4", real=True))
+    n_ = sp.Matrix(sp.symbols("n_1:4", real=True))
+    F_ = sp.Matrix(sp.symbols("F_1:4", real=True))
+    v_ = sp.Matrix(sp.symbols("v_1:4", real=True))
+    R_, al_, I1_, I3_, m_, g_ = sp.symbols("R alpha I_1 I_3 m g", positive=True)
+    a_ = R_ * (al_ * n_ - sp.Matrix([0, 0, 1]))
+    L_ = I1_ * w_ + (I3_ - I1_) * w_.dot(n_) * n_
+    dE = v_.dot(F_ - m_ * g_ * sp.Matrix([0, 0, 1])) + w_.dot(a_.cross(F_)) + m_ * g_ * v_[2]
+    return {"d(L.a)/dt": sp.expand(a_.cross(F_).dot(a_) + L_.dot(R_ * al_ * w_.cross(n_))),
+            "dE/dt - F.v_A": sp.expand(dE - F_.dot(v_ + w_.cross(a_)))}
+
+
+@lru_cache(maxsize=None)
+def tumbling_symbolic() -> dict:
+    r"""The tumbling states derived in sympy from :math:`\omega = \dot\varphi(\hat z - \alpha\hat 3)` and the torque balance.
+
+    In the plane of :math:`\hat 3 = (\sin\theta, 0, \cos\theta)`: ω ∥ a (centre of mass at rest);
+    the balance :math:`\dot\varphi\,\hat z\times L = a\times mg\hat z` (its one non-zero
+    component) fixes :math:`\dot\varphi^2`; :math:`\lambda = -L\cdot a/R`.  The ends of
+    the branch, :math:`\lambda^2` at θ → 0 and θ → π with :math:`I_1 = \gamma I_3`, are
+    :math:`\lambda_\pm^2` (:func:`vertical_spin_lambda_threshold`).
+
+    Returns
+    -------
+    dict
+        ``"symbols"``: (m, g, R, alpha, I1, I3, theta, phi_dot); ``"omega3"``,
+        ``"phi_dot2"``, ``"lam"`` (in φ̇), ``"lam2_theta0"``, ``"lam2_thetapi"``
+        (in γ): sympy expressions.
+    """
+    m, g, R, al, I1, I3, th, phid = sp.symbols("m g R alpha I_1 I_3 theta phidot", positive=True)
+    e3 = sp.Matrix([sp.sin(th), 0, sp.cos(th)])
+    zh = sp.Matrix([0, 0, 1])
+    omega = phid * (zh - al * e3)                     # psi_dot = -alpha phi_dot: omega parallel to a
+    w3 = omega.dot(e3)
+    L = I1 * omega + (I3 - I1) * w3 * e3
+    a = R * (al * e3 - zh)
+    balance = (phid * zh.cross(L) - a.cross(m * g * zh))[1]     # the only non-zero component
+    phid2 = sp.simplify(sp.solve(balance, phid)[0] ** 2)
+    lam_tumble = sp.simplify(-(L.dot(a)) / R)
+    sub = {I1: sp.Symbol("gamma", positive=True) * I3}
+    ends = [sp.factor(sp.simplify((lam_tumble**2).subs(phid**2, phid2).subs(th, x).subs(sub))) for x in (0, sp.pi)]
+    return {"symbols": (m, g, R, al, I1, I3, th, phid), "omega3": sp.simplify(w3), "phi_dot2": phid2,
+            "lam": lam_tumble, "lam2_theta0": ends[0], "lam2_thetapi": ends[1]}
+
+
+@lru_cache(maxsize=None)
+def vertical_spin_crossings(pole: int) -> dict:
+    r"""Where a root of the linearised sliding top at ``pole`` crosses the imaginary axis, in sympy.
+
+    Solves :math:`\det(i\varpi - M) = 0` (real and imaginary parts, M of
+    :func:`symbolic_linearisation`) for :math:`\varpi \ne 0` and ω3, and returns
+    :math:`\lambda^2 = ((\alpha - \text{pole}) I_3\omega_3)^2` there, with the closed form
+    :math:`\text{pole}\cdot mgR\alpha I_3(1-\text{pole}\,\alpha)^4/(\gamma - 1 + \text{pole}\,\alpha)`
+    (:func:`vertical_spin_lambda_threshold` squared).
+
+    Returns
+    -------
+    dict
+        ``"varpi"``: the crossing frequency of the first solution; ``"lam2"``: λ² at the
+        crossing (one value for all solutions); ``"closed"``: the closed form; ``"symbols"``:
+        those of :func:`symbolic_linearisation`.
+    """
+    pole = _check_pole(pole)
+    _, M, sym = symbolic_linearisation(pole)
+    s_ = sp.Symbol("s")
+    varpi = sp.Symbol("varpi", real=True)
+    p = M.charpoly(s_).as_expr()
+    re, im = sp.expand(p.subs(s_, sp.I * varpi)).as_real_imag()
+    sols = [so for so in sp.solve([re, im], [varpi, sym["omega3"]], dict=True) if so[varpi] != 0]
+    lam2 = {sp.factor(sp.simplify((-(sym["alpha"] - pole) * sym["I3"] * so[sym["omega3"]]) ** 2)) for so in sols}
+    if len(lam2) != 1:
+        raise RuntimeError(f"expected one crossing lambda^2 at pole {pole}, got {lam2}")
+    closed = (sym["m"] * sym["g"] * sym["R"] * sym["alpha"] * sym["I3"] * (1 - pole * sym["alpha"]) ** 4
+              / (sym["I1"] / sym["I3"] - 1 + pole * sym["alpha"]) * pole)
+    return {"varpi": sp.simplify(sols[0][varpi]), "lam2": lam2.pop(), "closed": closed, "symbols": sym}
