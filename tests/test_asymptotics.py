@@ -349,3 +349,48 @@ def test_errors():
     with pytest.raises(ValueError, match="alpha = cos"):
         A.vertical_spin_state(DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=np.cos(0.3), I1=8e-6, I3=8e-6),
                               1, 1e-4, 0.3)
+
+
+# ----------------------------------------------------------------------------- the derivations of chapter 8 in sympy
+def test_sliding_conservation_identities_vanish():
+    """d(L.a)/dt = 0 and dE/dt = F.v_A for any contact force (the simulations above check both numerically)."""
+    ids = A.sliding_conservation_identities()
+    assert set(ids) == {"d(L.a)/dt", "dE/dt - F.v_A"}
+    assert all(expr == 0 for expr in ids.values())
+
+
+@settings(max_examples=10, deadline=None)
+@given(tops(), st.floats(0.05, np.pi - 0.05))
+def test_tumbling_symbolic_against_the_numerical_states(top, theta):
+    """The sympy torque balance gives the phi_dot, omega3 and lambda of tumbling_states (stability.tumbling_rates)."""
+    sym = A.tumbling_symbolic()
+    m, g, R, al, I1, I3, th, phid = sym["symbols"]
+    phid_num, w3_num, lam_num = A.tumbling_states(top, theta)
+    assume(np.isfinite(phid_num))
+    vals = {m: top.m, g: top.g, R: top.R, al: top.alpha, I1: top.I1, I3: top.I3, th: theta}
+    assert float(sym["phi_dot2"].subs(vals)) == pytest.approx(phid_num**2, rel=1e-12)
+    vals[phid] = phid_num
+    assert float(sym["omega3"].subs(vals)) == pytest.approx(w3_num, rel=1e-12, abs=1e-12 * phid_num)
+    assert float(sym["lam"].subs(vals)) == pytest.approx(lam_num, rel=1e-12)
+
+
+def test_tumbling_branch_ends_and_crossings_are_the_thresholds():
+    """lambda^2 at the ends of the tumbling branch = lambda^2 where a root of the linearisation crosses the
+    imaginary axis = vertical_spin_lambda_threshold^2; numerically the growth rate changes sign there."""
+    top = DEFAULT_TOP
+    sym = A.tumbling_symbolic()
+    m, g, R, al, I1, I3, _, _ = sym["symbols"]
+    vals = {m: top.m, g: top.g, R: top.R, al: top.alpha, I3: top.I3, sp.Symbol("gamma", positive=True): top.gamma}
+    for pole, end in ((1, sym["lam2_theta0"]), (-1, sym["lam2_thetapi"])):
+        thr = A.vertical_spin_lambda_threshold(top, pole)
+        assert float(end.subs(vals)) == pytest.approx(thr**2, rel=1e-12)
+        cross = A.vertical_spin_crossings(pole)
+        assert sp.simplify(cross["lam2"] - cross["closed"]) == 0
+        s = cross["symbols"]
+        num = {s["m"]: top.m, s["g"]: top.g, s["R"]: top.R, s["alpha"]: top.alpha, s["I1"]: top.I1, s["I3"]: top.I3}
+        assert float(cross["lam2"].subs(num)) == pytest.approx(thr**2, rel=1e-12)
+        w_thr = thr / abs(float(A.vertical_spin_lambda(top, 1.0, pole)))
+        rates = A.growth_rate(top, np.array([0.97, 1.03]) * w_thr, pole, 0.3)
+        assert rates[0] * rates[1] < 0
+    with pytest.raises(ValueError, match="pole must be"):
+        A.vertical_spin_crossings(0)
