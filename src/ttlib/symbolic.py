@@ -33,6 +33,7 @@ __all__ = [
     "frame_vectors", "vector_equation_components", "euler_accelerations",
     "paper_component_equations", "paper_euler_accelerations",
     "integral_expressions", "integral_time_derivatives", "separation", "paper_separation",
+    "jellett_coordinate_form", "paper_integrals", "corrected_special_cases",
 ]
 
 t = sp.Symbol("t", real=True)
@@ -263,3 +264,54 @@ def paper_separation() -> dict[str, sp.Expr]:
         + D**2 * (beta * (1 - z**2) + 1)
         + 2 * D * beta * (alpha - z) * M / gamma)
     return {"g": g_z, "V": V_z}
+
+
+def jellett_coordinate_form() -> sp.Expr:
+    r"""Jellett's integral as the coordinate formula, :math:`I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3`.
+
+    It equals :math:`-L\cdot a/R` of :func:`frame_vectors` (the paper's
+    :math:`\lambda = -L\cdot a` has an extra factor R).
+    """
+    s, c = sp.sin(theta), sp.cos(theta)
+    return I1 * _d(phi) * s**2 - (alpha - c) * I3 * omega3
+
+
+def paper_integrals() -> dict[str, sp.Expr]:
+    r"""The paper's E and D in Euler angles, as printed, in the functions of ``t`` of :func:`integral_expressions`."""
+    s, c = sp.sin(theta), sp.cos(theta)
+    thd, phd, w3 = _d(theta), _d(phi), omega3
+    A = alpha - c
+    mR2 = m * R**2
+    E_printed = (sp.Rational(1, 2) * mR2 * (thd**2 * A**2 + s**2 * phd**2 * A**2 + 2 * s**2 * phd * w3 * A
+                                             + s**2 * w3**2 + thd**2 * s**2)
+                 + sp.Rational(1, 2) * (I1 * phd**2 * s**2 + I1 * thd**2 + I3 * w3**2)
+                 + m * g * R * (1 - alpha * c))
+    D_printed = w3 * sp.sqrt(I1 * I3 + mR2 * I3 * A**2 + mR2 * I1 * s**2)
+    return {"E": E_printed, "D": D_printed}
+
+
+def corrected_special_cases() -> dict[str, sp.Expr]:
+    r"""The paper's special cases of the separation equation, corrected, in the symbols of :func:`separation`.
+
+    ``"V_lambda0"``: V at λ = 0 (list item c), ``"V_D0"``: V at D = 0 (item d),
+    ``"g"``: g(z) (item b):
+
+    .. math::
+
+       V|_{\lambda=0} &= \frac{D^2}{2I_3d}\Bigl[\beta(1-z^2) + 1
+           + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
+           + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
+       V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\qquad
+       g = \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
+    """
+    sep = separation()
+    z, Dz, lz, _ = sep["symbols"]
+    mR2 = m * R**2
+    beta_s, gamma_s = mR2 / I3, I1 / I3
+    d_z = sep["d"]
+    V_c = Dz**2 / (2 * I3 * d_z) * (beta_s * (1 - z**2) + 1
+                                    + (alpha - z) ** 2 / (gamma_s**2 * (1 - z**2)) * (beta_s * (alpha - z) ** 2 + gamma_s)
+                                    + 2 * beta_s * (alpha - z) ** 2 / gamma_s) + m * g * R * (1 - alpha * z)
+    V_d = lz**2 / (2 * I1**2 * (1 - z**2)) * (mR2 * (alpha - z) ** 2 + I1) + m * g * R * (1 - alpha * z)
+    g_b = sp.Rational(1, 2) * (I1 + mR2 * ((alpha - z) ** 2 + 1 - z**2))
+    return {"V_lambda0": V_c, "V_D0": V_d, "g": g_b}
