@@ -72,3 +72,31 @@ def test_symbolic_integrals_match_the_papers_coordinate_formulas():
     assert sp.simplify(expr["lambda"] - lam_paper) == 0
     assert sp.simplify(expr["E"] - E_paper) == 0
     assert sp.simplify(expr["D"] - D_paper) == 0
+
+
+def _at_state(expr, top, y):
+    """A sympy expression in the functions of t of ttlib.symbolic, at the Euler state y of top."""
+    sub = {sp.diff(S.theta, S.t): y[3], sp.diff(S.phi, S.t): y[4]}
+    val = expr.subs(sub).subs({S.theta: y[0], S.omega3: y[5]})
+    return float(val.subs({S.m: top.m, S.R: top.R, S.alpha: top.alpha, S.I1: top.I1, S.I3: top.I3, S.g: top.g}))
+
+
+@given(st.data())
+def test_paper_integrals_and_jellett_coordinate_form_against_the_numerical_integrals(data):
+    """symbolic.paper_integrals (E, D as printed) and symbolic.jellett_coordinate_form, evaluated at a state,
+    equal integrals.integrals; and they simplify to the vector-built expressions (D, E) and -L.a/R (lambda)."""
+    top = data.draw(tops())
+    y = data.draw(euler_states(top))
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
+    printed = S.paper_integrals()
+    scale = top.I3 * (np.abs(y[3:]).max() + 1.0)
+    assert abs(_at_state(printed["D"], top, y) - D) <= 1e-12 * scale
+    assert abs(_at_state(S.jellett_coordinate_form(), top, y) - lam) <= 1e-12 * scale
+    assert np.isclose(_at_state(printed["E"], top, y), E, rtol=1e-12)
+
+
+def test_paper_integrals_and_jellett_simplify_to_the_vector_forms():
+    expr, printed, v = S.integral_expressions(), S.paper_integrals(), S.frame_vectors()
+    assert sp.simplify(expr["E"] - printed["E"]) == 0
+    assert sp.simplify(expr["D"] - printed["D"]) == 0
+    assert sp.simplify(sp.expand(-v["L"].dot(v["a"])) - S.R * S.jellett_coordinate_form()) == 0

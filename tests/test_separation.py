@@ -271,3 +271,15 @@ def test_turning_points_from_a_turning_point_of_a_narrow_band():
     T = S.nutation_period(top, D, lam, E, theta0=th)
     ev = axis_turning_times(top, y0, 2.5 * T, which="max")
     assert abs(np.diff(ev).mean() - T) <= 1e-9 * T
+
+
+@settings(max_examples=30)
+@given(tops(), st.floats(-0.99, 0.99), st.floats(-1e-3, 1e-3))
+def test_corrected_special_cases_against_the_numerical_potential(top, z, x):
+    """symbolic.corrected_special_cases (V at lambda = 0, V at D = 0, g) against separation.V and g_coeff."""
+    cases = SY.corrected_special_cases()
+    zs, Ds, ls, _ = SY.separation()["symbols"]
+    num = {SY.m: top.m, SY.R: top.R, SY.alpha: top.alpha, SY.I1: top.I1, SY.I3: top.I3, SY.g: top.g, zs: z}
+    assert float(cases["V_lambda0"].subs({**num, Ds: x})) == pytest.approx(float(S.V(top, z, x, 0.0)), rel=1e-11)
+    assert float(cases["V_D0"].subs({**num, ls: x})) == pytest.approx(float(S.V(top, z, 0.0, x)), rel=1e-11)
+    assert float(cases["g"].subs(num)) == pytest.approx(float(S.g_coeff(top, z)), rel=1e-12)
