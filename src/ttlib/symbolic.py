@@ -34,6 +34,7 @@ __all__ = [
     "paper_component_equations", "paper_euler_accelerations",
     "integral_expressions", "integral_time_derivatives", "separation", "paper_separation",
     "jellett_coordinate_form", "paper_integrals", "corrected_special_cases",
+    "V_lambda0_curvature", "convexity_cubic_at_alpha", "h_prime_numerator",
 ]
 
 t = sp.Symbol("t", real=True)
@@ -315,3 +316,26 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
     V_d = lz**2 / (2 * I1**2 * (1 - z**2)) * (mR2 * (alpha - z) ** 2 + I1) + m * g * R * (1 - alpha * z)
     g_b = sp.Rational(1, 2) * (I1 + mR2 * ((alpha - z) ** 2 + 1 - z**2))
     return {"V_lambda0": V_c, "V_D0": V_d, "g": g_b}
+
+
+def V_lambda0_curvature() -> sp.Expr:
+    r""":math:`\partial_z^2 V(z, D, 0)`, factored (V of :func:`separation`; the appendix's list c, convexity)."""
+    z, _, lam, _ = separation()["symbols"]
+    V0 = separation()["V"].subs(lam, 0)
+    return sp.factor(sp.simplify(sp.diff(V0, z, 2)))
+
+
+def convexity_cubic_at_alpha() -> sp.Expr:
+    r"""The cubic :math:`p(z) = z^3 - \tfrac32\frac{1+\alpha^2}{\alpha}z^2 + 3z - \frac{1+\alpha^2}{2\alpha}` of the
+    paper's convexity argument at its local maximum z = α, factored: :math:`-(\alpha^2-1)^2/(2\alpha)`."""
+    a, z = sp.symbols("alpha z", positive=True)
+    p = z**3 - sp.Rational(3, 2) * (1 + a**2) / a * z**2 + 3 * z - (1 + a**2) / (2 * a)
+    return sp.factor(p.subs(z, a))
+
+
+def h_prime_numerator() -> sp.Expr:
+    r""":math:`h'(z)\,d^{3/2}` for :math:`h = (\alpha - z)/\sqrt d`, :math:`d = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`,
+    factored: :math:`\gamma(\alpha\beta z - \beta - 1)`, in plain positive symbols alpha, beta, gamma, z."""
+    a, b, c, z = sp.symbols("alpha beta gamma z", positive=True)
+    d = c + b * (a - z)**2 + b * c * (1 - z**2)
+    return sp.factor(sp.simplify(sp.diff((a - z) / sp.sqrt(d), z) * d**sp.Rational(3, 2)))
