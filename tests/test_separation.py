@@ -283,3 +283,28 @@ def test_corrected_special_cases_against_the_numerical_potential(top, z, x):
     assert float(cases["V_lambda0"].subs({**num, Ds: x})) == pytest.approx(float(S.V(top, z, x, 0.0)), rel=1e-11)
     assert float(cases["V_D0"].subs({**num, ls: x})) == pytest.approx(float(S.V(top, z, 0.0, x)), rel=1e-11)
     assert float(cases["g"].subs(num)) == pytest.approx(float(S.g_coeff(top, z)), rel=1e-12)
+
+
+@pytest.mark.parametrize("top", [DEFAULT_TOP, TippeTop.from_ratios(m=0.1, R=0.03, alpha=0.6, beta=1.7, gamma=1.3)])
+def test_appendix_expressions_against_the_numerical_potential(top):
+    """symbolic.V_lambda0_curvature and h_prime_numerator against finite differences of separation.V and of
+    h = (alpha - z)/sqrt(d) (integrals.routh_d); convexity_cubic_at_alpha against the cubic evaluated at alpha."""
+    from ttlib.integrals import routh_d
+    zs, Ds, _, _ = SY.separation()["symbols"]
+    curv = sp.lambdify((SY.m, SY.R, SY.alpha, SY.I1, SY.I3, SY.g, zs, Ds), SY.V_lambda0_curvature())
+    a, b, c, zz = sp.symbols("alpha beta gamma z", positive=True)
+    hnum = sp.lambdify((a, b, c, zz), SY.h_prime_numerator())
+    h = 1e-4
+    for k in (0.5, 3.0):
+        D = k * np.sqrt(top.mgR * top.I3)            # the D^2 part of V comparable to gravity's
+        for z in (-0.9, -0.3, 0.0, 0.5, 0.9):
+            fd = (S.V(top, z + h, D, 0.0) - 2 * S.V(top, z, D, 0.0) + S.V(top, z - h, D, 0.0)) / h**2
+            got = curv(top.m, top.R, top.alpha, top.I1, top.I3, top.g, z, D)
+            assert got == pytest.approx(float(fd), rel=1e-5)
+    for z in (-0.9, -0.3, 0.0, 0.5, 0.9):
+        hz = lambda x: (top.alpha - x) / np.sqrt(routh_d(top, x))  # noqa: E731
+        fd_h = (hz(z + h) - hz(z - h)) / (2 * h) * routh_d(top, z) ** 1.5
+        assert hnum(top.alpha, top.beta, top.gamma, z) == pytest.approx(float(fd_h), rel=1e-6)
+    al = top.alpha
+    cubic = al**3 - 1.5 * (1 + al**2) / al * al**2 + 3 * al - (1 + al**2) / (2 * al)
+    assert float(SY.convexity_cubic_at_alpha().subs(a, al)) == pytest.approx(cubic, rel=1e-12)
