@@ -91,7 +91,7 @@ def test_threshold_is_root_on_imaginary_axis(params):
 def test_stability_changes_at_threshold(top, mu, pole):
     """Largest real part < 0 just on the stable side of lambda_+- and > 0 just on the other side."""
     assume(inverting(top))
-    lt = A.vertical_spin_threshold(top, pole)
+    lt = A.vertical_spin_lambda_threshold(top, pole)
     rates = []
     for f in (0.97, 1.03):
         omega3 = f * lt / ((1 - pole * top.alpha) * top.I3) * pole
@@ -121,7 +121,7 @@ def test_vectorised_eigenvalues_equal_scalar_ones():
 
 def test_thresholds_infinite_outside_the_inverting_range():
     t1 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=0.6 * 8e-6, I3=8e-6)   # gamma < 1 - alpha
-    assert A.vertical_spin_threshold(t1, 1) == np.inf
+    assert A.vertical_spin_lambda_threshold(t1, 1) == np.inf
     t2 = DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=0.3, I1=1.4 * 8e-6, I3=8e-6)   # gamma > 1 + alpha
     assert A.inverted_spin_threshold(t2) == np.inf
     # no change of stability: theta = 0 stays stable, theta = pi unstable, at all spins
@@ -136,7 +136,7 @@ def test_thresholds_infinite_outside_the_inverting_range():
 def test_threshold_against_sliding_simulation(pole, f, mu, t_end, stable):
     """Tilted 0.02 rad off the vertical spin: the tilt dies out on the stable side and grows on the other."""
     top = DEFAULT_TOP
-    lam = f * A.vertical_spin_threshold(top, pole)
+    lam = f * A.vertical_spin_lambda_threshold(top, pole)
     (tr,) = A.perturbed_vertical_spins(top, pole, [lam], 0.02, np.linspace(0, t_end, 401), mu,
                                        rtol=1e-10, atol=1e-12)
     assert np.isclose(tr.lam[0], lam, rtol=1e-12)
@@ -238,10 +238,27 @@ def test_tumbling_decay_rate_against_simulation():
     assert abs(tr.theta[-1] - A.asymptotic_inclination(top, tr.lam[0])) < 1e-3
 
 
+@settings(max_examples=40)
+@given(tops(), st.floats(0.0, np.pi))
+def test_tumbling_states_closed_form(top, theta):
+    """tumbling_states (from stability.tumbling_rates and the integrals) against the closed forms
+    phi_dot^2 = mgR alpha / (I3 (alpha + (gamma - 1) cos theta)), lambda = phi_dot (I1 sin^2 + I3 (alpha - cos)^2)."""
+    phid, w3, lam = A.tumbling_states(top, theta)
+    c, s = np.cos(theta), np.sin(theta)
+    den = top.I3 * (top.alpha + (top.gamma - 1.0) * c)
+    if den <= 0:
+        assert np.isnan(phid) and np.isnan(w3) and np.isnan(lam)
+        return
+    ref = np.sqrt(top.mgR * top.alpha / den)
+    assert phid == pytest.approx(ref, rel=1e-12)
+    assert w3 == pytest.approx(ref * (c - top.alpha), rel=1e-12, abs=1e-12 * ref)
+    assert lam == pytest.approx(ref * (top.I1 * s**2 + top.I3 * (top.alpha - c) ** 2), rel=1e-11)
+
+
 def test_tumbling_branch_joins_the_thresholds():
     top = DEFAULT_TOP
     _, _, lam = A.tumbling_states(top, np.array([0.0, np.pi]))
-    assert np.isclose(lam[0], A.vertical_spin_threshold(top, 1), rtol=1e-12)
+    assert np.isclose(lam[0], A.vertical_spin_lambda_threshold(top, 1), rtol=1e-12)
     assert np.isclose(lam[1], A.inverted_spin_threshold(top), rtol=1e-12)
     th = A.tumbling_inclination(top, 0.5 * (lam[0] + lam[1]))
     assert np.isclose(A.tumbling_states(top, th)[2], 0.5 * (lam[0] + lam[1]), rtol=1e-12)
@@ -255,9 +272,9 @@ def test_asymptotic_inclination_against_long_simulation():
     pred = A.asymptotic_inclination(top, lam[0])
     assert 0 < pred < np.pi
     assert abs(th_end[0] - pred) < 1e-3
-    assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_threshold(top, 1)) == 0.0
+    assert A.asymptotic_inclination(top, 0.5 * A.vertical_spin_lambda_threshold(top, 1)) == 0.0
     assert A.asymptotic_inclination(top, 2 * A.inverted_spin_threshold(top)) == np.pi
-    lams = np.array([[0.5, 1.0], [2.0, 10.0]]) * A.vertical_spin_threshold(top, 1)
+    lams = np.array([[0.5, 1.0], [2.0, 10.0]]) * A.vertical_spin_lambda_threshold(top, 1)
     vec = A.asymptotic_inclination(top, lams)
     assert vec.shape == (2, 2)
     assert all(vec[i] == A.asymptotic_inclination(top, lams[i]) for i in np.ndindex(2, 2))
@@ -313,7 +330,7 @@ def test_errors():
     with pytest.raises(ValueError, match="pole must be"):
         A.linearised_sliding_eigenvalues(top, 10.0, 0, 0.3)
     with pytest.raises(ValueError, match="pole must be"):
-        A.vertical_spin_threshold(top, True)
+        A.vertical_spin_lambda_threshold(top, True)
     with pytest.raises(ValueError, match="mu must be"):
         A.linearised_sliding_matrix(top, 10.0, 1, -1.0)
     with pytest.raises(ValueError, match="theta must lie strictly"):
@@ -332,3 +349,48 @@ def test_errors():
     with pytest.raises(ValueError, match="alpha = cos"):
         A.vertical_spin_state(DEFAULT_TOP.__class__(m=0.02, R=0.02, alpha=np.cos(0.3), I1=8e-6, I3=8e-6),
                               1, 1e-4, 0.3)
+
+
+# ----------------------------------------------------------------------------- the derivations of chapter 8 in sympy
+def test_sliding_conservation_identities_vanish():
+    """d(L.a)/dt = 0 and dE/dt = F.v_A for any contact force (the simulations above check both numerically)."""
+    ids = A.sliding_conservation_identities()
+    assert set(ids) == {"d(L.a)/dt", "dE/dt - F.v_A"}
+    assert all(expr == 0 for expr in ids.values())
+
+
+@settings(max_examples=10, deadline=None)
+@given(tops(), st.floats(0.05, np.pi - 0.05))
+def test_tumbling_symbolic_against_the_numerical_states(top, theta):
+    """The sympy torque balance gives the phi_dot, omega3 and lambda of tumbling_states (stability.tumbling_rates)."""
+    sym = A.tumbling_symbolic()
+    m, g, R, al, I1, I3, th, phid = sym["symbols"]
+    phid_num, w3_num, lam_num = A.tumbling_states(top, theta)
+    assume(np.isfinite(phid_num))
+    vals = {m: top.m, g: top.g, R: top.R, al: top.alpha, I1: top.I1, I3: top.I3, th: theta}
+    assert float(sym["phi_dot2"].subs(vals)) == pytest.approx(phid_num**2, rel=1e-12)
+    vals[phid] = phid_num
+    assert float(sym["omega3"].subs(vals)) == pytest.approx(w3_num, rel=1e-12, abs=1e-12 * phid_num)
+    assert float(sym["lam"].subs(vals)) == pytest.approx(lam_num, rel=1e-12)
+
+
+def test_tumbling_branch_ends_and_crossings_are_the_thresholds():
+    """lambda^2 at the ends of the tumbling branch = lambda^2 where a root of the linearisation crosses the
+    imaginary axis = vertical_spin_lambda_threshold^2; numerically the growth rate changes sign there."""
+    top = DEFAULT_TOP
+    sym = A.tumbling_symbolic()
+    m, g, R, al, I1, I3, _, _ = sym["symbols"]
+    vals = {m: top.m, g: top.g, R: top.R, al: top.alpha, I3: top.I3, sp.Symbol("gamma", positive=True): top.gamma}
+    for pole, end in ((1, sym["lam2_theta0"]), (-1, sym["lam2_thetapi"])):
+        thr = A.vertical_spin_lambda_threshold(top, pole)
+        assert float(end.subs(vals)) == pytest.approx(thr**2, rel=1e-12)
+        cross = A.vertical_spin_crossings(pole)
+        assert sp.simplify(cross["lam2"] - cross["closed"]) == 0
+        s = cross["symbols"]
+        num = {s["m"]: top.m, s["g"]: top.g, s["R"]: top.R, s["alpha"]: top.alpha, s["I1"]: top.I1, s["I3"]: top.I3}
+        assert float(cross["lam2"].subs(num)) == pytest.approx(thr**2, rel=1e-12)
+        w_thr = thr / abs(float(A.vertical_spin_lambda(top, 1.0, pole)))
+        rates = A.growth_rate(top, np.array([0.97, 1.03]) * w_thr, pole, 0.3)
+        assert rates[0] * rates[1] < 0
+    with pytest.raises(ValueError, match="pole must be"):
+        A.vertical_spin_crossings(0)

@@ -11,8 +11,9 @@ from hypothesis import given, settings, strategies as st
 
 from conftest import tops
 from ttlib import DEFAULT_TOP, TippeTop
-from ttlib import atlas, special, stability as St, symbolic as Sy
-from ttlib.integrals import integrals
+from ttlib import asymptotics, atlas, special, stability as St, symbolic as Sy
+from ttlib import simulation
+from ttlib.integrals import integrals, routh_d
 from ttlib.separation import g_coeff
 
 TOP = DEFAULT_TOP
@@ -68,12 +69,12 @@ def test_eigenvalues_cross_at_threshold(top, scale):
     above = np.linalg.eigvals(St.vertical_spin_jacobian(top, 1.02 * wc, -1))
     assert below.real.max() > 1e-3 * rate
     assert np.abs(above.real).max() < 1e-6 * rate
-    assert not St.vertical_spin_stable(top, 0.98 * wc) and St.vertical_spin_stable(top, 1.02 * wc)
+    assert not St.vertical_spin_stable(top, 0.98 * wc, -1) and St.vertical_spin_stable(top, 1.02 * wc, -1)
     # theta = 0: stable for every spin
     north = np.linalg.eigvals(St.vertical_spin_jacobian(top, scale * wc, 1))
     assert np.abs(north.real).max() < 1e-6 * rate
     assert St.vertical_spin_stable(top, scale * wc, 1)
-    ev = St.vertical_spin_eigenvalues(top, 0.98 * wc)
+    ev = St.vertical_spin_eigenvalues(top, 0.98 * wc, -1)
     assert np.allclose(np.sort(np.abs(ev.real)), np.sort(np.abs(below.real)), rtol=1e-5, atol=1e-9 * rate)
 
 
@@ -91,7 +92,7 @@ def test_lagrange_limit_of_threshold():
 def test_inverted_spin_by_simulation(factor, stays):
     """Tilted by 1e-3 rad: above the threshold the axis stays within a few 1e-3 of pi for 4 s, below it leaves."""
     wc = St.vertical_spin_threshold(TOP, -1)
-    tr = St.perturbed_vertical_spin(TOP, factor * wc, np.linspace(0, 4, 2001), tilt=1e-3)
+    tr = St.perturbed_vertical_spin(TOP, factor * wc, np.linspace(0, 4, 2001), -1, tilt=1e-3)
     dev = np.pi - tr.theta
     if stays:
         assert dev.max() < 1e-2
@@ -104,7 +105,7 @@ def test_tumbling_motion():
     for th in (0.4, 1.3, 2.6):
         y = St.tumbling_state(TOP, th)
         assert special.precession_omega3(TOP, th, y[4]) == pytest.approx(y[5], rel=1e-12)
-        tr = TOP.simulate(y, np.linspace(0, 0.5, 51))
+        tr = simulation.simulate(TOP, y, np.linspace(0, 0.5, 51))
         assert np.abs(tr.com_velocity).max() < 1e-12
         assert np.abs(tr.theta - th).max() < 1e-10
         assert np.allclose(tr.force, [0, 0, TOP.m * TOP.g], atol=1e-12)
@@ -132,7 +133,7 @@ def test_minimal_surface_precessions_are_stable():
     _, th = atlas.minimal_surface(TOP, D, lam)
     for Dk, lk, tk in zip(D.ravel(), lam.ravel(), th.ravel()):
         if 0 < tk < np.pi:
-            w3 = Dk / (TOP.I3 * np.sqrt(TOP.d(np.cos(tk))))
+            w3 = Dk / (TOP.I3 * np.sqrt(routh_d(TOP, np.cos(tk))))
             phid = (lk + (TOP.alpha - np.cos(tk)) * TOP.I3 * w3) / (TOP.I1 * np.sin(tk) ** 2)
             if phid != 0:
                 assert St.precession_is_stable(TOP, tk, phid, w3)
@@ -144,7 +145,7 @@ def test_errors():
     with pytest.raises(ValueError, match="pole must be"):
         St.vertical_spin_characteristic(2)
     with pytest.raises(ValueError, match="omega3 must be finite"):
-        St.vertical_spin_jacobian(TOP, np.inf)
+        St.vertical_spin_jacobian(TOP, np.inf, -1)
     with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
         St.tumbling_phi_dot(TOP, 0.0)
     top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.1, beta=2.5, gamma=1.5)
@@ -153,7 +154,7 @@ def test_errors():
     with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
         St.precession_jacobian(TOP, np.pi, 1.0, 1.0)
     with pytest.raises(ValueError, match=r"tilt must lie in \(0, pi/2\)"):
-        St.perturbed_vertical_spin(TOP, 30.0, [0, 1], tilt=0.0)
+        St.perturbed_vertical_spin(TOP, 30.0, [0, 1], -1, tilt=0.0)
 
 
 def test_tumbling_integrals_vectorised():
@@ -168,8 +169,12 @@ def test_tumbling_integrals_vectorised():
     assert np.isnan(St.tumbling_integrals(top, 2.5)[0])
     with pytest.raises(ValueError, match="sign must be"):
         St.tumbling_integrals(TOP, 1.0, 0)
-    with pytest.raises(ValueError, match="theta0 must lie strictly between 0 and pi"):
+    with pytest.raises(ValueError, match=r"theta must lie in \[0, pi\]"):
         St.tumbling_integrals(TOP, [1.0, 3.5])
+    # the family's domain includes the poles, where it ends on the vertical spins at lambda_+- (asymptotics)
+    _, lam_ends, _ = St.tumbling_integrals(TOP, [0.0, np.pi])
+    assert np.allclose(lam_ends, [asymptotics.vertical_spin_lambda_threshold(TOP, 1),
+                                  asymptotics.vertical_spin_lambda_threshold(TOP, -1)], rtol=1e-12)
 
 
 @given(tops())

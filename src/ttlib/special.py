@@ -26,7 +26,7 @@ __all__ = ["vertical_rotation", "precession_omega3", "precession_phi_dot", "prec
            "spherical_pendulum_state", "lambda_zero_state", "planar_pendulum_state", "vertical_ratio"]
 
 
-def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
+def vertical_rotation(top: "TippeTop", omega3: float, pole: int) -> NDArray:
     r"""The vertical rotation with spin ω3 at θ = 0 (``pole=+1``) or θ = π (``pole=-1``).
 
     Its integrals are :math:`D = I_3\omega_3\sqrt{d(\pm1)}`, :math:`\lambda = -(\alpha\mp1)I_3\omega_3`,
@@ -39,8 +39,8 @@ def vertical_rotation(top: "TippeTop", omega3: float, pole: int = 1) -> NDArray:
         The top's parameters (not used: the state is the same for every top).
     omega3 : float
         Spin about the symmetry axis [rad/s].
-    pole : {1, -1}, optional
-        +1 for the axis up (θ = 0), -1 for the axis down (θ = π); default 1.
+    pole : {1, -1}
+        +1 for the axis up (θ = 0), -1 for the axis down (θ = π).
 
     Returns
     -------

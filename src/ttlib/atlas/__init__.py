@@ -43,5 +43,3 @@ __all__ = [
     "MAP_CODES", "kind_map", "well_count", "PRECESSION_NODES", "net_precession", "dV_dz", "d2V_dz2",
 ]
 
-#: the former private name, still used by book/06_atlas.ipynb: use :func:`pole_coefficient`
-_pole_K = pole_coefficient

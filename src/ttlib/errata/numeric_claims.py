@@ -196,4 +196,5 @@ def check_final_stationary():
 def _vertical_triple(top, pole):
     from .. import special
     y = special.vertical_rotation(top, 60.0, pole)
-    return top.integrals(y[0], y[3], y[4], y[5])
+    from ..integrals import integrals
+    return integrals(top, y[0], y[3], y[4], y[5])
