@@ -16,8 +16,11 @@ import os
 import sys
 from pathlib import Path
 
+import plotly.graph_objects as go
 import pytest
 import yaml
+
+from ttlib.plotly_offline import plotly_html
 
 ROOT = Path(__file__).resolve().parents[1]
 MATHJAX = ROOT / "_vendor" / "mathjax"
@@ -51,6 +54,9 @@ def _page(title: str, body: str, *, mathjax: bool = True) -> str:
 # The way Sphinx writes math.
 INLINE = '<span class="math notranslate nohighlight">\\({}\\)</span>'
 DISPLAY = '<div class="math notranslate nohighlight">\\[{}\\]</div>'
+# The way Sphinx writes a numbered figure's caption.
+CAPTION = ("<figcaption><p><span class='caption-number'>Fig. {n} </span>"
+           "<span class='caption-text'>{text}</span></p></figcaption>")
 
 CLEAN = _page(
     "clean",
@@ -69,12 +75,16 @@ SUB_INDEX = _page(
     "sub", "<p>" + INLINE.format("a^2+b^2=c^2") + " <a href='../clean.html#top-heading'>up</a></p>"
 ).replace('src="mathjax/tex-chtml.js"', 'src="../mathjax/tex-chtml.js"')
 
-# plotly.js as the book embeds it (from the pinned plotly package); a 3-D figure needs WebGL
-PLOTLY_JS = Path(importlib.util.find_spec("plotly").origin).parent / "package_data" / "plotly.min.js"
+# A 3-D plotly figure as the book writes it (ttlib.plotly_offline), loading the vendored
+# plotly.js (_vendor/plotly/, made by scripts/setup-env.sh) from the shared folder plotly/;
+# a 3-D figure needs WebGL.
+PLOTLY_JS = ROOT / "_vendor" / "plotly" / "plotly.min.js"
+_FIG3D = go.Figure(go.Scatter3d(mode="lines", x=[0, 1, 2], y=[0, 1, 0], z=[1, 0, 1]),
+                   layout=dict(width=400, height=300))
 PLOT = _page(
     "plot",
-    "<script src='plotly.min.js'></script>\n<div id='good-plot' class='plotly-graph-div' style='width:400px;height:300px'></div>\n"
-    "<script>Plotly.newPlot('good-plot', [{type: 'scatter3d', mode: 'lines', x: [0, 1, 2], y: [0, 1, 0], z: [1, 0, 1]}]);</script>",
+    "<figure id='fig-plot'>" + plotly_html(_FIG3D, "good-plot", src="plotly/plotly.min.js")
+    + CAPTION.format(n="6.2", text="A curve in space.") + "</figure>",
     mathjax=False,
 )
 
@@ -99,6 +109,79 @@ FAULTS = {
                     "plot", "lost-plot"),
 }
 
+# ---------------------------------------------------------------- what a reader sees
+# The book's layout in miniature: a 730 px column (sphinx-book-theme's at a 1400 px
+# window) whose boxes scroll sideways when their content is too wide, as the theme's do.
+LAYOUT_CSS = """<style>
+  main { width: 730px; margin-left: 300px; }
+  div.math, div.highlight pre, div.cell_output pre, .pst-scrollable-table-container { overflow-x: auto; }
+  pre { margin: 0; } table { border-collapse: collapse; } td, th { border: 1px solid #999; padding: 2px 6px; }
+</style>"""
+
+
+def _col(title: str, body: str, *, mathjax: bool = True, head: str = "") -> str:
+    page = _page(title, f"<main><article class='bd-article'><section id='s1'><h2>Section one</h2>\n{body}\n"
+                        "</section></article></main>", mathjax=mathjax)
+    return page.replace("</head>", LAYOUT_CSS + head + "</head>", 1)
+
+
+LONG = "x_{1} + " * 90 + "x_{91}"
+READER_CLEAN = _col(
+    "reader-clean",
+    "<p>Inline " + INLINE.format(r"	frac12 m v^2") + ", a bar | in prose, a price of $5 and 3 $ coins.</p>\n"
+    + '<div class="math notranslate nohighlight" id="equation-short"><span class="eqno">(2.1)</span>'
+    + "\\[E = \\tfrac12 I_1 \\dot\\theta^2 + m g R (1 - \\alpha\\cos\\theta)\\]</div>\n"
+    + "<div class='pst-scrollable-table-container'><table><tr><th>a</th><th>b</th></tr>"
+    + "<tr><td>1</td><td>2</td></tr></table></div>\n"
+    + "<div class='cell docutils container'><div class='cell_input docutils container'><div class='highlight'>"
+    + "<pre>from ttlib import DEFAULT_TOP  # a short line</pre></div></div>\n"
+    + "<div class='cell_output docutils container'><div class='output stream highlight-myst-ansi'><div class='highlight'>"
+    + "<pre>D = 1.23e-4 kg m^2/s | a bar in printed text</pre></div></div>\n"
+    + "<figure class='align-default' id='fig-dot'><img alt='dot' src='img/dot.png'>"
+    + CAPTION.format(n="6.1", text="A dot, numbered and captioned.") + "</figure></div></div>\n"
+    + "<div style='display:none'>\\theta hidden text is not seen</div>"
+    + "<pre>\\theta in a code block is code</pre>",
+    # a large file of the shared assets (as plotly.js): not part of the page's weight
+    head="<script src='_static/big.js'></script>",
+)
+
+READER_FAULTS = {
+    # page name: (html, category, text the report must contain)
+    "rawtable.html": (_col("rawtable", "<p>| case | verdict |\n|---|---|\n| (a) | holds |</p>", mathjax=False),
+                      "table", "| case | verdict |"),
+    "rawtable_out.html": (_col("rawtable-out", "<div class='cell_output'><div class='output stream'><pre>"
+                               "| D | E |\n|---|---|\n| 1 | 2 |</pre></div></div>", mathjax=False),
+                          "table", "printed output"),
+    "rawtex.html": (_col("rawtex", "<p>The energy $E_f = \\tfrac12 m v^2$ is lost</p>"), "tex", "tfrac12"),
+    "rawdelim.html": (_col("rawdelim", "<p>Unparsed \\(x\\) here</p>", mathjax=False), "tex", "\\\\("),
+    "widemath.html": (_col("widemath", '<div class="math notranslate nohighlight" id="equation-long">'
+                           '<span class="eqno">(4.4)</span>\\[V = ' + LONG + '\\]</div>'),
+                      "overflow", "display equation (4.4)"),
+    "widetable.html": (_col("widetable", "<div class='pst-scrollable-table-container'><table><tr>"
+                            + "".join(f"<th>column_heading_number_{i}</th>" for i in range(12))
+                            + "</tr></table></div>", mathjax=False), "overflow", "table"),
+    "wideoutput.html": (_col("wideoutput", "<div class='cell_output'><div class='output stream'><div class='highlight'>"
+                             "<pre>" + "True " * 80 + "</pre></div></div></div>", mathjax=False),
+                        "overflow", "output"),
+    "widecode.html": (_col("widecode", "<div class='cell_input'><div class='highlight'><pre>"
+                           "fig = plot(" + "argument, " * 40 + ")</pre></div></div>", mathjax=False),
+                      "overflow", "code cell"),
+    "sticksout.html": (_col("sticksout", "<div class='cell_output'><div style='width: 1200px'>wide</div></div>",
+                            mathjax=False), "overflow", "the column 730 px"),
+    "nofigure.html": (_col("nofigure", "<div class='cell_output'><img alt='bare' src='img/dot.png'></div>",
+                           mathjax=False), "figure", "not inside a <figure>"),
+    "unnumbered.html": (_col("unnumbered", "<div class='cell_output'><figure><img alt='x' src='img/dot.png'>"
+                             "<figcaption><p>A caption without its number</p></figcaption></figure></div>",
+                             mathjax=False), "figure", "not numbered"),
+    "nocaption.html": (_col("nocaption", "<div class='cell_output'><figure><img alt='x' src='img/dot.png'></figure></div>",
+                            mathjax=False), "figure", "no caption"),
+    "heavy.html": (_col("heavy", "<div class='cell_output'><figure><img alt='big' src='img/big.png'>"
+                        + CAPTION.format(n="1", text="A heavy image.") + "</figure></div>", mathjax=False),
+                   "weight", "img/big.png"),
+    "heavyinline.html": (_col("heavyinline", "<p>data</p><!--" + "x" * 1_600_000 + "-->", mathjax=False),
+                         "weight", "heavyinline.html 1.6"),
+}
+
 
 def _write_site(root: Path, faults: bool) -> Path:
     if not (MATHJAX / "tex-chtml.js").is_file():
@@ -111,8 +194,15 @@ def _write_site(root: Path, faults: bool) -> Path:
     (root / "clean.html").write_text(CLEAN)
     (root / "other.html").write_text(OTHER)
     (root / "sub" / "index.html").write_text(SUB_INDEX)
+    (root / "_static").mkdir()
+    (root / "_static" / "big.js").write_text("/*" + "x" * 2_000_000 + "*/\n")
+    (root / "reader_clean.html").write_text(READER_CLEAN)
     if faults:
-        (root / "plotly.min.js").symlink_to(PLOTLY_JS)
+        (root / "img" / "big.png").write_bytes(PNG + bytes(1_600_000))  # a PNG with trailing bytes
+        for name, (html, _, _) in READER_FAULTS.items():
+            (root / name).write_text(html)
+        (root / "plotly").mkdir()  # where the book serves it from (a shared asset: not weighed)
+        (root / "plotly" / "plotly.min.js").symlink_to(PLOTLY_JS)
         (root / "plot.html").write_text(PLOT)
         for name, (html, _, _) in FAULTS.items():
             (root / name).write_text(html)
@@ -136,11 +226,12 @@ def report(browser, tmp_path_factory):
 
 
 def test_all_pages_visited(report):
-    expected = {"clean.html", "other.html", "sub/index.html", "plot.html", *FAULTS}
+    expected = {"clean.html", "other.html", "sub/index.html", "plot.html", "reader_clean.html", *FAULTS,
+                *READER_FAULTS}
     assert set(report.pages) == expected
 
 
-@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html", "plot.html"])
+@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html", "plot.html", "reader_clean.html"])
 def test_clean_pages_pass(report, page):
     res = report.pages[page]
     assert res.failures == [], report.format()
@@ -156,9 +247,9 @@ def test_clean_page_really_typeset_and_loaded(report):
     assert res.request_count > 3  # the page, MathJax, its fonts/extensions, the image
 
 
-@pytest.mark.parametrize("page", sorted(FAULTS))
+@pytest.mark.parametrize("page", sorted(FAULTS) + sorted(READER_FAULTS))
 def test_planted_fault_is_reported(report, page):
-    _, category, needle = FAULTS[page]
+    _, category, needle = {**FAULTS, **READER_FAULTS}[page]
     found = report.failures(page, category)
     assert any(needle in f.message for f in found), (
         f"{page}: expected a [{category}] failure mentioning {needle!r}\n{report.format()}"
@@ -171,7 +262,28 @@ def test_fault_report_and_exit_codes(report, tmp_path, capsys):
     assert not report.ok
     clean_site = _write_site(tmp_path / "clean", faults=False)
     assert browser_check.main([str(clean_site)]) == 0
-    assert "browser check passed: 3 pages" in capsys.readouterr().out
+    assert "browser check passed: 4 pages" in capsys.readouterr().out
     (clean_site / "console.html").write_text(FAULTS["console.html"][0])
     assert browser_check.main([str(clean_site)]) == 1
     assert "planted console error" in capsys.readouterr().out
+
+
+def test_reader_clean_page_really_measured(report):
+    """The clean page of the reader checks has what the checks look at, and the shared file is not weighed."""
+    res = report.pages["reader_clean.html"]
+    assert res.output_figure_count == 1 and res.math_count == 2
+    assert 0 < res.page_bytes < 100_000  # _static/big.js (2 MB) is loaded but shared
+
+
+@pytest.mark.parametrize("page", sorted(READER_FAULTS))
+def test_reader_fault_is_its_only_kind(report, page):
+    """Each planted reader fault is reported in its own category only (no false alarms in the others)."""
+    _, category, _ = READER_FAULTS[page]
+    assert {f.category for f in report.pages[page].failures} == {category}, report.format()
+
+
+def test_counts_table(report):
+    counts = report.counts()
+    assert counts["widemath.html"] == {"overflow": 1} and "reader_clean.html" not in counts
+    text = report.format_counts()
+    assert "overflow" in text.splitlines()[1] and "widemath.html" in text

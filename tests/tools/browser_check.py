@@ -24,7 +24,35 @@ in a thread) and every ``.html`` page under it is opened in Debian's
 ``network``   a request (``Network.requestWillBeSent`` in the performance log)
               to anything but ``http://127.0.0.1:<port>/`` (``data:``,
               ``blob:`` and ``about:`` are fine);
-``console``   a console message of level SEVERE.
+``console``   a console message of level SEVERE;
+``table``     raw Markdown table text in the rendered page: a paragraph, list
+              item or table cell whose text has a line ``| ... |`` with at least
+              two cells, or a Markdown delimiter row ``|---|---|`` anywhere in a
+              paragraph or in a cell's printed output (tables must be real HTML
+              tables);
+``tex``       raw TeX in the rendered text: outside typeset math, code and
+              scripts, visible text containing a TeX command (``\\tfrac``,
+              ``\\theta``, ... any backslash followed by letters), a math
+              delimiter ``\\(``, ``\\[``, ``$$``, or a ``$...$`` pair whose
+              content has ``\\``, ``^``, ``_``, ``{`` or ``=``;
+``overflow``  at a 1400 px wide window, a box that needs a sideways scroll (or
+              is clipped): a display equation (``div.math``), a table, a cell's
+              output or a code cell whose own ``scrollWidth`` exceeds its
+              ``clientWidth``, or that holds a scrolling/clipping element doing
+              so, or that sticks out of the main column; reported with the
+              content width and the visible width in px;
+``figure``    an image in a cell's output, or a plotly figure, that is not
+              inside a ``<figure>`` whose ``<figcaption>`` starts with a number
+              ("Fig. 6.1") and has a caption text after it (myst-nb writes
+              such a figure for a cell with the metadata
+              ``mystnb: {figure: {caption: ..., name: ...}}``);
+``weight``    a page heavier than 1.5 MB (1 500 000 bytes): the size of its
+              HTML file plus the sizes of every local file it requests outside
+              the book's shared asset folders (``_static/``,
+              ``_sphinx_design_static/``, ``mathjax/``, ``plotly/``; these are
+              loaded once and cached for every page), i.e. its images, inlined
+              scripts and data are counted, the theme, MathJax and plotly.js
+              are not; reported with the largest parts.
 
 Nothing can leave the machine while checking: Chromium is pointed at a dead
 proxy on 127.0.0.1 and resolves no host name, so an external request is
@@ -54,7 +82,15 @@ from urllib.parse import quote, unquote, urljoin, urlsplit
 CHROMIUM = "/usr/bin/chromium"
 CHROMEDRIVER = "/usr/bin/chromedriver"
 
-CATEGORIES = ("math", "image", "link", "network", "console", "load")
+CATEGORIES = ("math", "image", "plot", "link", "network", "console", "table", "tex", "overflow",
+              "figure", "weight", "load")
+
+#: the window in which the page is checked (the overflow check depends on it)
+WINDOW_WIDTH, WINDOW_HEIGHT = 1400, 1000
+#: the weight limit of a page, in bytes (see ``weight`` above)
+MAX_PAGE_BYTES = 1_500_000
+#: folders (first path segment) of assets shared by every page, not counted in a page's weight
+SHARED_ASSET_DIRS = ("_static", "_sphinx_design_static", "mathjax", "plotly")
 
 
 @dataclass
@@ -75,6 +111,8 @@ class PageResult:
     plot_count: int = 0
     link_count: int = 0
     request_count: int = 0
+    page_bytes: int = 0  # HTML + page-specific local files (see ``weight``)
+    output_figure_count: int = 0  # output images and plotly figures (see ``figure``)
 
     @property
     def ok(self) -> bool:
@@ -94,6 +132,30 @@ class Report:
         pages = [self.pages[page]] if page is not None else list(self.pages.values())
         return [f for p in pages for f in p.failures if category is None or f.category == category]
 
+    def counts(self) -> dict[str, dict[str, int]]:
+        """``{page: {category: number of failures}}`` for the pages that fail."""
+        out: dict[str, dict[str, int]] = {}
+        for name in sorted(self.pages):
+            for f in self.pages[name].failures:
+                out.setdefault(name, {}).setdefault(f.category, 0)
+                out[name][f.category] += 1
+        return out
+
+    def format_counts(self) -> str:
+        """A table of failure counts: one row per failing page, one column per category."""
+        counts = self.counts()
+        cats = [c for c in CATEGORIES if any(c in row for row in counts.values())]
+        if not cats:
+            return "failures per page and category: none"
+        width = max(len(p) for p in counts)
+        head = "  ".join(f"{c:>8}" for c in cats)
+        lines = ["failures per page and category:", f"  {'page':<{width}}  {head}"]
+        for page, row in counts.items():
+            lines.append(f"  {page:<{width}}  " + "  ".join(f"{row.get(c, 0):>8}" for c in cats))
+        total = "  ".join(f"{sum(r.get(c, 0) for r in counts.values()):>8}" for c in cats)
+        lines.append(f"  {'total':<{width}}  {total}")
+        return "\n".join(lines)
+
     def format(self) -> str:
         lines = [f"Browser check of {self.root} ({len(self.pages)} pages)"]
         for name in sorted(self.pages):
@@ -101,10 +163,12 @@ class Report:
             status = "ok  " if p.ok else "FAIL"
             lines.append(
                 f"  {status} {name}  (math: {p.math_count}, img: {p.img_count}, plots: {p.plot_count}, "
-                f"links: {p.link_count}, requests: {p.request_count})"
+                f"links: {p.link_count}, requests: {p.request_count}, weight: {p.page_bytes / 1e6:.2f} MB)"
             )
             for f in p.failures:
                 lines.append(f"         {f}")
+        lines.append("")
+        lines.append(self.format_counts())
         bad = sum(not p.ok for p in self.pages.values())
         n_fail = sum(len(p.failures) for p in self.pages.values())
         if bad:
@@ -169,7 +233,7 @@ def _start_driver(chromium: str, chromedriver: str, profile_dir: str):
         "--disable-sync",
         "--disable-dev-shm-usage",
         f"--user-data-dir={profile_dir}",
-        "--window-size=1280,1024",
+        f"--window-size={WINDOW_WIDTH},{WINDOW_HEIGHT}",
         # Belt and braces: nothing may leave the machine.  Non-loopback traffic
         # goes to a proxy on 127.0.0.1 where nothing listens (loopback itself
         # always bypasses proxies), and no host name resolves.  Requests still
@@ -255,6 +319,113 @@ return {
   ids: Array.from(document.querySelectorAll('[id]')).map(e => e.id)
         .concat(Array.from(document.querySelectorAll('a[name]')).map(e => e.getAttribute('name'))),
 };
+"""
+
+# What a reader sees: raw Markdown tables, raw TeX, boxes needing a sideways
+# scroll, output images outside numbered figures (see the module docstring).
+_JS_READER = r"""
+const clip = (t, n) => { t = (t || '').replace(/\s+/g, ' ').trim(); return t.length > n ? t.slice(0, n) + '…' : t; };
+const where = (el) => {
+  // the nearest id (a section, a figure, an equation) and the heading above the element
+  let id = '';
+  for (let e = el; e && e !== document.body; e = e.parentElement) { if (e.id) { id = e.id; break; } }
+  let sec = el.closest('section');
+  let h = sec ? sec.querySelector('h1, h2, h3, h4') : null;
+  const head = h ? clip(h.textContent.replace(/#$/, ''), 50) : '';
+  return (id ? '#' + id : '') + (head ? ` (section "${head}")` : '');
+};
+const visible = (el) => el && el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden';
+const SKIP = 'script, style, noscript, template, pre, code, kbd, samp, textarea, mjx-container, .math, ' +
+             '.highlight, .MathJax, mjx-assistive-mml, svg, .plotly-graph-div, title';
+const root = document.querySelector('main') || document.body;
+
+// --- raw Markdown tables
+const tables = [];
+const ROW = /^\s*\|(?:[^|\n]*\|){2,}\s*$/m;          // | a | b |
+const DELIM = /\|\s*:?-{3,}:?\s*\|/;                  // |---|
+for (const el of root.querySelectorAll('p, li, dd, td, th, figcaption, div.cell_output pre, div.output pre')) {
+  if (el.closest('div.cell_input, div.highlight') || !visible(el)) continue;
+  const isOut = el.matches('pre');
+  const txt = el.innerText || '';
+  if ((isOut && DELIM.test(txt)) || (!isOut && (ROW.test(txt) || DELIM.test(txt)))) {
+    if (!isOut && el.querySelector('p, li')) continue;   // reported on the inner element
+    tables.push(`${isOut ? 'printed output' : '<' + el.tagName.toLowerCase() + '>'} at ${where(el)}: ${JSON.stringify(clip(txt, 120))}`);
+  }
+}
+
+// --- raw TeX outside typeset math
+const tex = [];
+const TEXCMD = /\\[A-Za-z]{2,}|\\[()\[\]]|\$\$|\$[^$\n]*[\\^_{=][^$\n]*\$/;
+const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+const seen = new Set();
+for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+  const par = n.parentElement;
+  if (!par || par.closest(SKIP) || seen.has(par)) continue;
+  const t = n.textContent;
+  if (!TEXCMD.test(t)) continue;
+  if (!visible(par)) continue;
+  seen.add(par);
+  const block = par.closest('p, li, dd, td, th, h1, h2, h3, h4, h5, h6, figcaption, div') || par;
+  const m = t.match(TEXCMD);
+  tex.push(`${JSON.stringify(m[0])} in <${block.tagName.toLowerCase()}> at ${where(par)}: ${JSON.stringify(clip(block.innerText || t, 140))}`);
+}
+
+// --- boxes that need a sideways scroll
+const col = document.querySelector('article.bd-article, main .bd-article, [role=main], main') || document.body;
+const colRect = col.getBoundingClientRect();
+const over = [];
+const KINDS = [['display equation', 'div.math, mjx-container[display="true"]'],
+               ['table', '.pst-scrollable-table-container, .table-wrapper, table'],
+               ['output', 'div.cell_output > *, div.output'],
+               ['code cell', 'div.cell_input, div.highlight']];
+const reported = [];
+const scrolls = (e) => e.scrollWidth > e.clientWidth + 1 && e.clientWidth > 0;
+for (const [kind, sel] of KINDS) {
+  for (const box of root.querySelectorAll(sel)) {
+    if (!visible(box) || reported.some(r => r.contains(box) || box.contains(r))) continue;
+    if (kind === 'display equation' && box.closest('div.cell_output')) continue;  // counted as output
+    if (kind === 'table' && box.closest('div.cell_output')) continue;
+    if (kind === 'code cell' && box.closest('div.cell_output')) continue;
+    let culprit = scrolls(box) ? box : null;
+    if (!culprit) {
+      for (const e of box.querySelectorAll('*')) {
+        if (!scrolls(e)) continue;
+        const ox = getComputedStyle(e).overflowX;
+        if (ox !== 'visible') { culprit = e; break; }
+      }
+    }
+    const r = box.getBoundingClientRect();
+    const sticks = r.right > colRect.right + 1 || r.left < colRect.left - 1;
+    if (!culprit && !sticks) continue;
+    reported.push(box);
+    const label = (box.querySelector('.eqno') || {}).textContent || '';
+    const what = kind === 'code cell' ? clip((box.innerText || '').split('\n').sort((a, b) => b.length - a.length)[0], 70)
+                                      : clip(box.innerText || box.textContent, 70);
+    const size = culprit ? `content ${culprit.scrollWidth} px wide in a ${culprit.clientWidth} px box`
+                         : `box ${Math.round(r.width)} px wide, the column ${Math.round(colRect.width)} px`;
+    over.push(`${kind}${label ? ' ' + clip(label, 12) : ''} at ${where(box)}: ${size}: ${JSON.stringify(what)}`);
+  }
+}
+
+// --- output images (and plotly figures) outside numbered, captioned figures
+const figs = [];
+const items = [...root.querySelectorAll('div.cell_output img, div.output img')]
+  .concat([...root.querySelectorAll('.plotly-graph-div')]);
+let nOut = 0;
+for (const el of items) {
+  if (el.tagName === 'IMG' && el.closest('.plotly-graph-div')) continue;
+  nOut += 1;
+  const kind = el.tagName === 'IMG' ? `output image ${JSON.stringify(clip(el.getAttribute('src') || '', 60))}`
+                                    : `plotly figure #${el.id}`;
+  const fig = el.closest('figure');
+  const cap = fig ? fig.querySelector('figcaption') : null;
+  if (!fig) { figs.push(`${kind} at ${where(el)}: not inside a <figure> (no number, no caption)`); continue; }
+  if (!cap) { figs.push(`${kind} at ${where(el)}: its <figure> has no caption`); continue; }
+  const ct = clip(cap.innerText, 80);
+  const m = ct.match(/^(Fig(?:ure)?\.?\s*[0-9]+(?:\.[0-9]+)*)\s*\S/);
+  if (!m) figs.push(`${kind} at ${where(el)}: caption not numbered or empty: ${JSON.stringify(ct)}`);
+}
+return {tables, tex, over, figs, nOut};
 """
 
 
@@ -449,7 +620,20 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
         if frag and target.suffix == ".html":
             pending_anchors.append((res.page, raw, target, frag))
 
-    # (d) network, (e) console
+    # (f) what a reader sees: raw Markdown tables, raw TeX, sideways scrolls, unnumbered figures
+    reader = driver.execute_script(_JS_READER)
+    for msg in reader["tables"]:
+        res.failures.append(Failure("table", f"raw Markdown table: {msg}"))
+    for msg in reader["tex"]:
+        res.failures.append(Failure("tex", f"raw TeX {msg}"))
+    for msg in reader["over"]:
+        res.failures.append(Failure("overflow", f"needs a sideways scroll at {WINDOW_WIDTH} px: {msg}"))
+    for msg in reader["figs"]:
+        res.failures.append(Failure("figure", msg))
+    res.output_figure_count = reader["nOut"]
+
+    # (d) network, (e) console, (g) weight
+    local_files: set[Path] = set()
     for entry in driver.get_log("performance"):
         try:
             msg = json.loads(entry["message"])["message"]
@@ -461,6 +645,11 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
         res.request_count += 1
         if not _is_allowed_request(req_url, base):
             res.failures.append(Failure("network", f"request outside the local server: {req_url}"))
+            continue
+        tgt = _local_target(req_url, base, root)
+        if tgt is not None and tgt[0].is_file():
+            local_files.add(tgt[0])
+    _check_weight(res, path, root, local_files)
     for entry in driver.get_log("browser"):
         if entry.get("level") != "SEVERE":
             continue
@@ -470,6 +659,37 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
         if message.startswith(base + "favicon.ico ") and not info.get("declaresIcon"):
             continue
         res.failures.append(Failure("console", f"SEVERE: {message[:300]}"))
+
+
+def page_weight(path: Path, root: Path, files: set[Path]) -> tuple[int, list[tuple[str, int]]]:
+    """Bytes of the page ``path`` and of the page-specific ``files`` it loaded.
+
+    ``files`` are paths below ``root`` (as built by :func:`_local_target`,
+    symbolic links not resolved).  Files under :data:`SHARED_ASSET_DIRS` (the
+    first folder below ``root``) are shared by all pages and not counted.  Returns the total and the counted
+    parts, largest first, as ``(name, bytes)``.
+    """
+    parts = {path: path.stat().st_size}
+    for f in files:
+        try:
+            rel = f.relative_to(root)
+        except ValueError:
+            continue
+        if rel.parts and rel.parts[0] in SHARED_ASSET_DIRS:
+            continue
+        parts[f] = f.stat().st_size
+    named = sorted(((_page_name_safe(f, root), n) for f, n in parts.items()), key=lambda t: -t[1])
+    return sum(parts.values()), named
+
+
+def _check_weight(res: PageResult, path: Path, root: Path, files: set[Path]) -> None:
+    total, named = page_weight(path, root, files)
+    res.page_bytes = total
+    if total > MAX_PAGE_BYTES:
+        top = ", ".join(f"{name} {n / 1e6:.2f} MB" for name, n in named[:3])
+        res.failures.append(Failure(
+            "weight", f"page weighs {total / 1e6:.2f} MB (limit {MAX_PAGE_BYTES / 1e6:.1f} MB, HTML plus "
+                      f"page-specific files); largest: {top}"))
 
 
 def _page_name_safe(target: Path, root: Path) -> str:
