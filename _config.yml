@@ -22,6 +22,7 @@ exclude_patterns:
   - README.md
   # setup-env.sh's stamp in _vendor/ (html_extra_path copies honour these patterns)
   - .mathjax.stamp
+  - .plotly.stamp
   - "**.ipynb_checkpoints"
   - .pytest_cache
   - .hypothesis

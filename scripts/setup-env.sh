@@ -94,3 +94,48 @@ print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()
     rm -rf "$tmp"
     echo "mathjax@$MATHJAX_VERSION $MATHJAX_INTEGRITY" > "$MATHJAX_STAMP"
 fi
+
+# ------------------------------------------------------------- 3. plotly.js
+# One local copy of plotly.js for every interactive figure of the book (the
+# pages load it with <script src>, see ttlib.plotly_offline), instead of 4.8 MB
+# inlined into each page.  The version is the one the pinned plotly Python
+# package bundles (plotly.offline.get_plotlyjs_version()); Sphinx copies
+# _vendor/plotly/ to _build/html/plotly/.
+PLOTLY_JS_VERSION="4.1.1"
+# dist.integrity of plotly.js-dist-min@4.1.1 as published on the npm registry
+PLOTLY_JS_INTEGRITY="sha512-4Jg6n9FKcn5WBuqHESZmueEBYOLjGlsz8ivzMCl03WCX+GAAOgIALvdONwIi54JDMq0tkxbu+vs5Yj7QSPQtgg=="
+PLOTLY_JS_DEST="$ROOT/_vendor/plotly"
+PLOTLY_JS_STAMP="$ROOT/_vendor/.plotly.stamp"   # kept out of the HTML by exclude_patterns
+PLOTLY_JS_CACHE="${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/ttlib-book"
+
+if [[ -f "$PLOTLY_JS_DEST/plotly.min.js" && "$(cat "$PLOTLY_JS_STAMP" 2>/dev/null || true)" == "plotly.js-dist-min@$PLOTLY_JS_VERSION $PLOTLY_JS_INTEGRITY" ]]; then
+    log "plotly.js $PLOTLY_JS_VERSION already in _vendor/plotly"
+else
+    command -v npm >/dev/null || { log "ERROR: npm is needed to fetch plotly.js (apt-get install npm)"; exit 1; }
+    mkdir -p "$PLOTLY_JS_CACHE"
+    ptgz="$PLOTLY_JS_CACHE/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz"
+    plotly_tgz_ok() {
+        [[ -f "$1" ]] && [[ "$("$VENV/bin/python" -c '
+import base64, hashlib, sys
+print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()).digest()).decode())
+' "$1")" == "$PLOTLY_JS_INTEGRITY" ]]
+    }
+    if ! plotly_tgz_ok "$ptgz"; then
+        log "fetching plotly.js-dist-min@$PLOTLY_JS_VERSION from the npm registry"
+        ptmp="$(mktemp -d)"
+        (cd "$ptmp" && npm pack "plotly.js-dist-min@$PLOTLY_JS_VERSION" --silent >/dev/null)
+        plotly_tgz_ok "$ptmp/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz" \
+            || { log "ERROR: integrity mismatch for plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz"; rm -rf "$ptmp"; exit 1; }
+        mv "$ptmp/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz" "$ptgz"
+        rm -rf "$ptmp"
+    fi
+    log "unpacking plotly.js $PLOTLY_JS_VERSION into _vendor/plotly"
+    ptmp="$(mktemp -d)"
+    tar -xzf "$ptgz" -C "$ptmp" package/plotly.min.js package/LICENSE
+    rm -rf "$PLOTLY_JS_DEST"
+    mkdir -p "$PLOTLY_JS_DEST"
+    cp "$ptmp/package/plotly.min.js" "$PLOTLY_JS_DEST/plotly.min.js"
+    cp "$ptmp/package/LICENSE" "$PLOTLY_JS_DEST/LICENSE"
+    rm -rf "$ptmp"
+    echo "plotly.js-dist-min@$PLOTLY_JS_VERSION $PLOTLY_JS_INTEGRITY" > "$PLOTLY_JS_STAMP"
+fi
