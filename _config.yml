@@ -80,6 +80,9 @@ launch_buttons:
 sphinx:
   extra_extensions:
     - sphinx_proof
+  # book/_ext/ttbook_api.py: settings of the API reference (put on sys.path by Jupyter Book)
+  local_extensions:
+    ttbook_api: book/_ext
   config:
     # The effective extension list.  It is Jupyter Book 1.0.4's default list
     # plus sphinxcontrib.bibtex and sphinx_proof (as extra_extensions above),
@@ -101,6 +104,17 @@ sphinx:
       - sphinx_book_theme
       - sphinxcontrib.bibtex
       - sphinx_proof
+      # the API reference (book/api.md): autodoc + napoleon (numpydoc docstrings);
+      # ttbook_api (book/_ext/, see local_extensions above) holds its nitpicky settings
+      - sphinx.ext.autodoc
+      - sphinx.ext.napoleon
+      - ttbook_api
+    # ---- API reference (book/api.md): how autodoc renders the docstrings
+    autodoc_member_order: bysource
+    autodoc_typehints: none        # the types are in the numpydoc Parameters/Returns sections
+    napoleon_google_docstring: false
+    napoleon_numpy_docstring: true
+    # ---- end of the API reference settings
     html_context:
       # pydata-sphinx-theme logs console.error("Got invalid theme mode: .")
       # on a first visit unless a default mode is set.
