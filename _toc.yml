@@ -2,6 +2,10 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Overview
+    chapters:
+      - file: book/summary
+      - file: book/notation
   - caption: Chapters
     numbered: true
     chapters:
@@ -16,4 +20,9 @@ parts:
   - caption: Back matter
     chapters:
       - file: book/appendix_errata
+      - file: book/paper_map
+      - file: book/using_ttlib
+      - file: book/api
+      - file: book/reproducing
       - file: book/references
+      - file: book/book_index
