@@ -398,7 +398,7 @@ for (const [kind, sel] of KINDS) {
     const sticks = r.right > colRect.right + 1 || r.left < colRect.left - 1;
     if (!culprit && !sticks) continue;
     reported.push(box);
-    const label = (box.querySelector('.eqno') || {}).textContent || '';
+    const label = ((box.querySelector('.eqno') || {}).textContent || '').replace(/[#¶\s]/g, '');
     const what = kind === 'code cell' ? clip((box.innerText || '').split('\n').sort((a, b) => b.length - a.length)[0], 70)
                                       : clip(box.innerText || box.textContent, 70);
     const size = culprit ? `content ${culprit.scrollWidth} px wide in a ${culprit.clientWidth} px box`
