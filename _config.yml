@@ -112,6 +112,8 @@ sphinx:
     # ---- API reference (book/api.md): how autodoc renders the docstrings
     autodoc_member_order: bysource
     autodoc_typehints: none        # the types are in the numpydoc Parameters/Returns sections
+    autodoc_default_options:
+      no-value: true               # a constant's repr (e.g. the errata records' LaTeX) is no documentation
     napoleon_google_docstring: false
     napoleon_numpy_docstring: true
     # ---- end of the API reference settings

@@ -114,6 +114,7 @@ FAULTS = {
 # window) whose boxes scroll sideways when their content is too wide, as the theme's do.
 LAYOUT_CSS = """<style>
   main { width: 730px; margin-left: 300px; }
+  span.math { display: inline-flex; max-width: 100%; overflow: hidden; }  /* as pydata-sphinx-theme */
   div.math, div.highlight pre, div.cell_output pre, .pst-scrollable-table-container { overflow-x: auto; }
   pre { margin: 0; } table { border-collapse: collapse; } td, th { border: 1px solid #999; padding: 2px 6px; }
 </style>"""
@@ -132,7 +133,10 @@ READER_CLEAN = _col(
     + '<div class="math notranslate nohighlight" id="equation-short"><span class="eqno">(2.1)</span>'
     + "\\[E = \\tfrac12 I_1 \\dot\\theta^2 + m g R (1 - \\alpha\\cos\\theta)\\]</div>\n"
     + "<div class='pst-scrollable-table-container'><table><tr><th>a</th><th>b</th></tr>"
-    + "<tr><td>1</td><td>2</td></tr></table></div>\n"
+    + "<tr><td>" + INLINE.format(r"E_{\min}(D, \lambda)") + "</td><td>2</td></tr></table></div>\n"
+    # a folded code cell may be long: the reader sees it only on request
+    + "<details><summary>Show code cell source</summary><div class='cell_input'><div class='highlight'>"
+    + "<pre>" + "folded_argument, " * 40 + "</pre></div></div></details>\n"
     + "<div class='cell docutils container'><div class='cell_input docutils container'><div class='highlight'>"
     + "<pre>from ttlib import DEFAULT_TOP  # a short line</pre></div></div>\n"
     + "<div class='cell_output docutils container'><div class='output stream highlight-myst-ansi'><div class='highlight'>"
@@ -271,7 +275,7 @@ def test_fault_report_and_exit_codes(report, tmp_path, capsys):
 def test_reader_clean_page_really_measured(report):
     """The clean page of the reader checks has what the checks look at, and the shared file is not weighed."""
     res = report.pages["reader_clean.html"]
-    assert res.output_figure_count == 1 and res.math_count == 2
+    assert res.output_figure_count == 1 and res.math_count == 3
     assert 0 < res.page_bytes < 100_000  # _static/big.js (2 MB) is loaded but shared
 
 

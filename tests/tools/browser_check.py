@@ -334,7 +334,9 @@ const where = (el) => {
   const head = h ? clip(h.textContent.replace(/#$/, ''), 50) : '';
   return (id ? '#' + id : '') + (head ? ` (section "${head}")` : '');
 };
-const visible = (el) => el && el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden';
+// not displayed, not in a closed <details> (a folded code cell), not invisible
+const visible = (el) => el && el.getClientRects().length > 0 && getComputedStyle(el).visibility !== 'hidden' &&
+  (!el.checkVisibility || el.checkVisibility({contentVisibilityAuto: true})) && !el.closest('details:not([open]) > :not(summary)');
 const SKIP = 'script, style, noscript, template, pre, code, kbd, samp, textarea, mjx-container, .math, ' +
              '.highlight, .MathJax, mjx-assistive-mml, svg, .plotly-graph-div, title';
 const root = document.querySelector('main') || document.body;
@@ -365,9 +367,12 @@ for (let n = walker.nextNode(); n; n = walker.nextNode()) {
   if (!TEXCMD.test(t)) continue;
   if (!visible(par)) continue;
   seen.add(par);
-  const block = par.closest('p, li, dd, td, th, h1, h2, h3, h4, h5, h6, figcaption, div') || par;
+  const block = par.closest('p, li, dd, dt, td, th, h1, h2, h3, h4, h5, h6, figcaption, caption, div') || par;
   const m = t.match(TEXCMD);
-  tex.push(`${JSON.stringify(m[0])} in <${block.tagName.toLowerCase()}> at ${where(par)}: ${JSON.stringify(clip(block.innerText || t, 140))}`);
+  // the words around the match, not the whole block
+  const at = Math.max(0, m.index - 50);
+  const context = (at > 0 ? '…' : '') + clip(t.slice(at), 120);
+  tex.push(`${JSON.stringify(m[0])} in <${block.tagName.toLowerCase()}> at ${where(par)}: ${JSON.stringify(context)}`);
 }
 
 // --- boxes that need a sideways scroll
@@ -390,6 +395,8 @@ for (const [kind, sel] of KINDS) {
     if (!culprit) {
       for (const e of box.querySelectorAll('*')) {
         if (!scrolls(e)) continue;
+        // inline math clips its own box by a few px (MathJax's spacing): not a sideways scroll
+        if (e.closest('span.math, mjx-container:not([display="true"])')) continue;
         const ox = getComputedStyle(e).overflowX;
         if (ox !== 'visible') { culprit = e; break; }
       }
