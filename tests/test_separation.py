@@ -308,3 +308,24 @@ def test_appendix_expressions_against_the_numerical_potential(top):
     al = top.alpha
     cubic = al**3 - 1.5 * (1 + al**2) / al * al**2 + 3 * al - (1 + al**2) / (2 * al)
     assert float(SY.convexity_cubic_at_alpha().subs(a, al)) == pytest.approx(cubic, rel=1e-12)
+
+
+def test_motion_from_integrals_at_a_turning_point_ignores_the_sign():
+    # A state at a turning point (theta_dot = -2e-237, found by hypothesis): its energy, rounded
+    # to double, puts theta0 inside the band by ~1e-16 rad, where (theta0, sign) would fix
+    # theta_dot only to sqrt(rounding) ~ 1e-7 rad/s; the quadrature must start at the turning
+    # point and agree with two independent simulations (vector form and Euler angles).
+    top = TippeTop(m=0.48073173507936423, R=0.01, alpha=0.7091669807791827,
+                   I1=7.169380658390041e-06, I3=1.1169434077492732e-05)
+    y = np.array([1.5, 0.0, 0.0, -2.18480545e-237, 79.66060655, -113.03601933])
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
+    T = S.nutation_period(top, D, lam, E, theta0=y[0])
+    t = np.linspace(0, 3 * T, 601)
+    traj = simulation.simulate(top, y, t, rtol=1e-12, atol=1e-14)
+    euler = simulation.simulate_euler(top, y, t, rtol=1e-12, atol=1e-14)
+    assert np.allclose(euler.y[0], traj.theta, rtol=0, atol=1e-11)
+    for E_ulp in (E, np.nextafter(E, np.inf), np.nextafter(E, -np.inf)):
+        for sign in (1, -1):
+            mo = S.motion_from_integrals(top, D, lam, E_ulp, t, theta0=y[0], sign=sign)
+            assert np.allclose(mo.theta, traj.theta, rtol=0, atol=1e-11)
+            assert np.allclose(mo.omega3, traj.omega3, rtol=1e-11, atol=0)

@@ -18,6 +18,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["state_from_integrals", "Motion", "motion_from_integrals"]
 
 _EPS = np.finfo(float).eps
+#: E - V(theta0) below this fraction of (|E| + mgR) is rounding: theta0 is a turning point
+TURNING_POINT_RTOL = 64 * _EPS
 
 
 def _half_period_integrand(top, D, lam, E, th1, th2):
@@ -60,6 +62,12 @@ def _half_period_integrand(top, D, lam, E, th1, th2):
         gap = np.abs(gap_ld(th))
         return np.asarray(np.sqrt(g_core(top, z)) * h * np.cos(u) / np.sqrt(gap), dtype=float)
     return dt_du, float(c), float(h)
+
+
+def _at_turning_point(top, D, lam, E, theta0):
+    """Whether E - V(theta0) is within the rounding of the energies (theta_dot = 0 to rounding)."""
+    gap = E - float(V_theta(top, theta0, D, lam))
+    return gap <= TURNING_POINT_RTOL * (abs(E) + top.mgR)
 
 
 def state_from_integrals(top: "TippeTop", D: float, lam: float, E: float, theta: float,
@@ -205,9 +213,12 @@ def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: Ar
     t : array_like, shape (N,)
         Times [s] after the initial state.
     theta0 : float, optional
-        Initial inclination, in the allowed region (default: θ1).
+        Initial inclination, in the allowed region (default: θ1).  Where
+        E − V(θ0) is rounding (below ``TURNING_POINT_RTOL`` (|E| + mgR)), θ0 is
+        taken as the turning point itself: there (θ0, ``sign``) would fix θ̇
+        only to the square root of the rounding error.
     sign : {+1, -1}
-        Sign of the initial θ̇.
+        Sign of the initial θ̇ (irrelevant at a turning point).
     phi0, psi0 : float
         Initial azimuth and spin angle [rad].
 
@@ -252,6 +263,10 @@ def motion_from_integrals(top: "TippeTop", D: float, lam: float, E: float, t: Ar
 
     if theta0 is None:
         u0 = -np.pi / 2 if sign > 0 else np.pi / 2
+    elif _at_turning_point(top, D, lam, E, float(theta0)):
+        # (theta0, sign) fixes theta_dot only to ~sqrt(rounding of E - V) here: the state
+        # is the turning point itself, whatever the sign
+        u0 = -np.pi / 2 if abs(theta0 - th1) <= abs(theta0 - th2) else np.pi / 2
     else:
         s = np.clip((float(theta0) - c) / h, -1.0, 1.0)
         u0 = np.arcsin(s) if sign > 0 else np.pi - np.arcsin(s)
