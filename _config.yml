@@ -114,6 +114,7 @@ sphinx:
     autodoc_typehints: none        # the types are in the numpydoc Parameters/Returns sections
     autodoc_default_options:
       no-value: true               # a constant's repr (e.g. the errata records' LaTeX) is no documentation
+    autodoc_preserve_defaults: true  # signatures show `records=ERRATA`, not the records' repr
     napoleon_google_docstring: false
     napoleon_numpy_docstring: true
     # ---- end of the API reference settings
