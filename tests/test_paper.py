@@ -28,7 +28,7 @@ HAND_CHECKED = {
 
 
 def test_hand_checked_numbers():
-    n = paper.equation_numbers()
+    n = paper.equation_numbers(within_section=True)
     assert {k: n[k] for k in HAND_CHECKED} == HAND_CHECKED
 
 
@@ -38,23 +38,24 @@ def test_every_equation_label_is_numbered():
 
 
 def test_the_numbered_displays_in_order():
-    nums = [d.number for d in paper.displays() if d.kind == "line"]
+    nums = [d.number for d in paper.displays(within_section=True) if d.kind == "line"]
     assert nums == ["2.1a", "2.1b", "2.1c", "2.2a", "2.2b", "2.2c", "2.3a", "2.3b",
                     "3.1a", "3.1b", "3.1c", "3.2a", "3.2b", "3.2c", "3.3a", "3.3b", "3.3c", "3.4",
                     "4.1a", "4.1b", "4.1c", "4.2", "4.3a", "4.3b", "4.3c"]
-    blocks = [d.number for d in paper.displays() if d.kind == "block"]
+    blocks = [d.number for d in paper.displays(within_section=True) if d.kind == "block"]
     assert blocks == ["2.1", "2.2", "2.3", "3.1", "3.2", "3.3", "4.1", "4.3"]
 
 
 def test_continuation_lines_belong_to_the_numbered_line():
-    d = {x.number: x for x in paper.displays()}
+    d = {x.number: x for x in paper.displays(within_section=True)}
     # (4.2) is one number for the unnumbered g line and the three lines of V
     assert d["4.2"].tex.startswith("g(\\cos\\theta) =") and "V(z,D,\\lambda) = mgR" in d["4.2"].tex
     assert "\\nonumber" not in d["3.1a"].tex and "\\label{eq:firstcomp}" in d["3.1a"].tex
 
 
-def test_numbering_through_the_paper():
-    n = paper.equation_numbers(within_section=False)
+def test_numbering_through_the_paper_is_the_default():
+    assert paper.equation_numbers() == paper.equation_numbers(within_section=False)
+    n = paper.equation_numbers()
     assert (n["eq:TTnewtondyn"], n["eq:TTnewton"], n["eq:deriverouth"], n["eq:sepeq"]) == ("1", "1a", "7", "9")
 
 
@@ -92,10 +93,10 @@ z &= 3 \tag{$\star$}\label{e3}
 def test_synthetic_source(tmp_path):
     tex = tmp_path / "s.tex"
     tex.write_text(SYNTHETIC)
-    n = paper.equation_numbers(tex)
+    n = paper.equation_numbers(tex, within_section=True)
     assert n == {"e0": "0.1", "e1": "1.1", "e2": "1.2", "e3": "$\\star$", "e4": "2.1",
                  "blk": "2.2", "e5": "2.2a"}
-    assert [d.number for d in paper.displays(tex)][-3:] == ["2.2a", "2.2b", "2.2"]
+    assert [d.number for d in paper.displays(tex, within_section=True)][-3:] == ["2.2a", "2.2b", "2.2"]
     assert paper.equation_numbers(tex, within_section=False)["e5"] == "5a"
     assert [(p.number, p.section) for p in paper.propositions(tex)] == [(1, 2)]
     assert paper.sections(tex) == {1: "One", 2: "Two"}

@@ -5,13 +5,15 @@ The book cites the displays of Glad, Petersson and Rauch-Wojciechowski, SIGMA 3
 ``\label`` names of its source (``paper/glad-petersson-rauch-wojciechowski-2007.tex``).
 This module recomputes those numbers the way LaTeX does:
 
-* SIGMA numbers equations within sections, ``(section.n)``: the counter is
-  reset by every numbered ``\section``;
+* equations are numbered through the paper, ``(1)``, ``(2)``, ...: the source
+  calls no ``\numberwithin`` and ``sigma.cls`` only defines that command
+  (``within_section=True`` gives the ``(section.n)`` numbers a source with
+  ``\numberwithin{equation}{section}`` would print);
 * every line of a ``gather``/``align``/``eqnarray`` gets a number unless it
   carries ``\nonumber`` or ``\notag`` (or the environment is starred); an
   ``equation`` or ``multline`` gets one; ``\tag{x}`` replaces the number;
-* a ``subequations`` block takes one number, ``(2.1)``, and its lines are
-  ``(2.1a)``, ``(2.1b)``, ...; a ``\label`` in the block before its first
+* a ``subequations`` block takes one number, ``(1)``, and its lines are
+  ``(1a)``, ``(1b)``, ...; a ``\label`` in the block before its first
   line names the block;
 * propositions are numbered through the paper, 1, 2, ... (``sigma.cls``
   declares ``\newtheorem{proposition}{Proposition}``).
@@ -51,7 +53,7 @@ class Display:
     Attributes
     ----------
     number : str
-        The number as printed, without parentheses: ``"2.1"``, ``"2.1a"``, ``"3.4"``.
+        The number as printed, without parentheses: ``"1"``, ``"1a"``, ``"7"``.
     labels : tuple of str
         The ``\label`` names attached to it (possibly none).
     section : int
@@ -214,7 +216,7 @@ def _scan(text: str, within_section: bool):
     return items
 
 
-def displays(path: Path | str | None = None, *, within_section: bool = True) -> list[Display]:
+def displays(path: Path | str | None = None, *, within_section: bool = False) -> list[Display]:
     r"""Every numbered display of the paper, in order, with its printed number.
 
     Parameters
@@ -222,8 +224,8 @@ def displays(path: Path | str | None = None, *, within_section: bool = True) -> 
     path : path, optional
         The LaTeX source; default :data:`PAPER_TEX`.
     within_section : bool
-        Number ``(section.n)`` as SIGMA prints (default), or ``(n)`` through
-        the paper as plain LaTeX would.
+        Number ``(n)`` through the paper, as the published paper prints
+        (default), or ``(section.n)``.
 
     Returns
     -------
@@ -238,7 +240,7 @@ def displays(path: Path | str | None = None, *, within_section: bool = True) -> 
     Examples
     --------
     >>> [d.number for d in displays() if "eq:sepeq" in d.labels]
-    ['4.2']
+    ['9']
     """
     return [d for d in _scan(_source(path), within_section) if isinstance(d, Display)]
 
@@ -254,14 +256,14 @@ def propositions(path: Path | str | None = None) -> list[Proposition]:
     return [p for p in _scan(_source(path), True) if isinstance(p, Proposition)]
 
 
-def equation_numbers(path: Path | str | None = None, *, within_section: bool = True) -> dict[str, str]:
+def equation_numbers(path: Path | str | None = None, *, within_section: bool = False) -> dict[str, str]:
     r"""``{label: printed number}`` for every ``\label`` of a numbered display.
 
     Examples
     --------
     >>> n = equation_numbers()
     >>> n["eq:TTnewtondyn"], n["eq:TTnewton"], n["eq:routh"]
-    ('2.1', '2.1a', '4.1a')
+    ('1', '1a', '8a')
     """
     out: dict[str, str] = {}
     for d in displays(path, within_section=within_section):
