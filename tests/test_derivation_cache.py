@@ -108,3 +108,24 @@ def test_errors():
         C.decode({"set": []})
     with pytest.raises(ValueError, match="name: must be a non-empty identifier"):
         C.cache_path("../x")
+
+
+
+def _function_f(tmp_path, name, source):
+    import importlib.util
+    path = tmp_path / f"{name}.py"
+    path.write_text(source)
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.f
+
+
+def test_fingerprint_ignores_docstrings_and_comments_but_not_code(tmp_path):
+    one = _function_f(tmp_path, "one", 'def f():\n    """One docstring."""\n    return 1 + 1  # a comment\n')
+    other = _function_f(tmp_path, "other", 'def f():\n    """Another,\n\n    longer.\n    """\n'
+                        '    # another comment\n    return 1 + 1\n')
+    changed = _function_f(tmp_path, "changed", 'def f():\n    """One docstring."""\n    return 1 + 2\n')
+    assert C._code_of(one) == C._code_of(other)
+    assert C._code_of(one) != C._code_of(changed)
+    assert "docstring" not in C._code_of(one)

@@ -7,7 +7,8 @@ integrals along them).  :func:`cached` stores their results as
 them back on later runs.
 
 Each file records a *fingerprint*: the sympy version and a SHA-256 hash of the
-source text of the deriving function and of the functions it depends on.  A
+code (the syntax tree, without docstrings) of the deriving function and of the
+functions it depends on.  A
 file whose fingerprint differs from the current one is *stale*: the result is
 derived afresh (and the file rewritten when the directory is writable), so an
 edit of the derivation can never be answered by an old result.
@@ -18,8 +19,10 @@ and ``str``-keyed dicts of them (nested).
 """
 from __future__ import annotations
 
+import ast
 import hashlib
 import inspect
+import textwrap
 import json
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -36,10 +39,13 @@ exec("from sympy import *", _NAMESPACE)  # noqa: S102 - the namespace in which s
 
 
 def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> str:
-    """SHA-256 of the sympy version and the source of ``derive`` and ``depends``.
+    """SHA-256 of the sympy version and the code of ``derive`` and ``depends``.
 
     The hash runs over the text ``"sympy <version>"`` and, for each function,
-    its qualified name and its source (:func:`inspect.getsource`).
+    its qualified name and its code: the syntax tree of its source
+    (:func:`inspect.getsource`, :func:`ast.dump`) without docstrings, so that
+    editing a docstring or a comment leaves the cache valid while any change of
+    the code makes it stale.
 
     Parameters
     ----------
@@ -75,8 +81,20 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
     for f in (derive, *depends):
         f = getattr(f, "__wrapped__", f)
         h.update(f"{f.__module__}.{f.__qualname__}\n".encode())
-        h.update(inspect.getsource(f).encode())
+        h.update(_code_of(f).encode())
     return h.hexdigest()
+
+
+def _code_of(f: Callable) -> str:
+    """The syntax tree of a function's source, without docstrings or positions."""
+    tree = ast.parse(textwrap.dedent(inspect.getsource(f)))
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if (isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Module))
+                and body and isinstance(body[0], ast.Expr)
+                and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str)):
+            node.body = body[1:] or [ast.Pass()]
+    return ast.dump(tree, include_attributes=False)
 
 
 def encode(value: Any) -> Any:
