@@ -64,7 +64,7 @@ def test_cite_uses_the_published_numbers():
     numbers = paper.equation_numbers()
     for label, number in numbers.items():
         assert errata_cite(f"({label.removeprefix('eq:')})") == f"({number})"
-    assert errata_cite("(submanifold1)-(submanifold3)") == "(2.2a)–(2.2c)"
+    assert errata_cite("(submanifold1)-(submanifold3)") == "(2a)–(2c)"
     assert errata_cite("proof of Prop. 2") == "proof of Proposition 2"
     assert errata_cite("rotation (e3) about (x)") == "rotation (e3) about (x)"
 

@@ -362,7 +362,7 @@ def errata_cite(text: str, numbers: dict[str, str] | None = None) -> str:
     Examples
     --------
     >>> errata_cite("(submanifold1)-(submanifold3) and (sepeq)")
-    '(2.2a)–(2.2c) and (4.2)'
+    '(2a)–(2c) and (9)'
     >>> errata_cite("list c) (lambda = 0)")
     'list c) (lambda = 0)'
     """
@@ -379,7 +379,7 @@ def errata_cite(text: str, numbers: dict[str, str] | None = None) -> str:
         return m.group(0)
 
     out = re.sub(r"\(([A-Za-z][A-Za-z0-9]*)\)", sub, text)
-    out = re.sub(r"(\(\d+\.\d+[a-z]?\))-(\(\d+\.\d+[a-z]?\))", "\\1–\\2", out)
+    out = re.sub(r"(\(\d+(?:\.\d+)?[a-z]?\))-(\(\d+(?:\.\d+)?[a-z]?\))", "\\1–\\2", out)
     return re.sub(r"\bProp\. ", "Proposition ", out)
 
 
@@ -401,7 +401,7 @@ def errata_place(record: Erratum, numbers: dict[str, str] | None = None) -> str:
     --------
     >>> from ttlib.errata import by_id
     >>> errata_place(by_id("eq-ttnewton-ttdynamic"))
-    '(2.1a), (2.1b)'
+    '(1a), (1b)'
     >>> errata_place(by_id("list-c-d2v"))
     'list c), convexity'
     >>> errata_place(by_id("intro-jellett"))
@@ -410,7 +410,7 @@ def errata_place(record: Erratum, numbers: dict[str, str] | None = None) -> str:
     import re
     label = errata_cite(record.label, numbers)
     loc = errata_cite(record.locator, numbers)
-    if re.search(r"\(\d+\.\d+", label):             # a numbered display
+    if re.search(r"\(\d+(?:\.\d+)?[a-z]?\)", label):  # a numbered display
         place = label
         if record.locator.startswith("proof"):
             place += ", " + loc
