@@ -23,17 +23,21 @@ from scipy.integrate import solve_ivp
 
 from .equations import contact_force, rolling_kernel
 from .integrals import vector_integrals
-from .kinematics import as_initial_state, euler_along_path, orientation_state
+from .kinematics import as_initial_state, euler_along_path, euler_to_vector, orientation_state
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
 __all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve",
-           "sample_path"]
+           "sample_path", "expected_steps", "check_steps", "MAX_STEPS"]
 
 #: Default tolerances of the integrations (relative and absolute).
 RTOL = 1e-13
 ATOL = 1e-13
+
+#: Default largest expected number of solver steps of one integration: about
+#: 8 minutes at the 0.5 ms a DOP853 step of these equations takes on a 2026 x86 core.
+MAX_STEPS = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -189,8 +193,44 @@ def solve(rhs, y0: NDArray, t: NDArray, rtol: float, atol: float, max_step: floa
     return sol, t_out, fine
 
 
+def expected_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float = RTOL,
+                   max_step: float = np.inf) -> float:
+    r"""About how many DOP853 steps an integration from ``y0`` over the times ``t`` takes.
+
+    The step follows the fastest rate of the motion, the spin :math:`|\omega|`
+    or the pendulum rate :math:`\sqrt{g/R}`: about 8 steps per radian at
+    ``rtol = 1e-13`` (measured on the default top from 12 to 1e5 rad/s), and
+    :math:`\propto \mathrm{rtol}^{-1/8}` for the 8th-order method; at least
+    ``(t[-1] - t[0]) / max_step``.
+
+    >>> import numpy as np
+    >>> from ttlib import DEFAULT_TOP
+    >>> f"{expected_steps(DEFAULT_TOP, np.array([1.0, 0, 0, 0, 0, 1e8]), np.array([0.0, 2.0])):.1e}"
+    '1.6e+09'
+    """
+    span = float(t[-1] - t[0])
+    rate = float(np.linalg.norm(euler_to_vector(y0)[:3])) + np.sqrt(top.g / top.R)
+    steps = 8.0 * (rtol / 1e-13) ** (-1.0 / 8.0) * rate * span
+    return max(steps, span / max_step if max_step > 0 else np.inf)
+
+
+def check_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float, max_step: float,
+                max_steps: float) -> None:
+    """Refuse, with a ``ValueError``, an integration expected to take more than ``max_steps`` steps."""
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, float)) or not max_steps > 0:
+        raise ValueError(f"max_steps must be a positive number, got {max_steps!r}")
+    n = expected_steps(top, y0, t, rtol, max_step)
+    if n > max_steps:
+        w = float(np.linalg.norm(euler_to_vector(y0)[:3]))
+        raise ValueError(
+            f"y0 and t_eval ask for about {n:.2g} solver steps (spin |omega| = {w:.3g} rad/s over "
+            f"t_eval[-1] - t_eval[0] = {t[-1] - t[0]:.3g} s{'' if np.isinf(max_step) else f', max_step = {max_step:.3g} s'}), "
+            f"more than max_steps = {max_steps:.3g} (~0.5 ms a step): check the spin and the time span, "
+            "or pass a larger max_steps")
+
+
 def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float = RTOL,
-             atol: float = ATOL, max_step: float = np.inf) -> Trajectory:
+             atol: float = ATOL, max_step: float = np.inf, max_steps: float = MAX_STEPS) -> Trajectory:
     r"""Integrate a rolling motion from an Euler state.
 
     Parameters
@@ -206,6 +246,8 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
         Tolerances of DOP853 (default 1e-13 each, near the solver's floor 100 eps).
     max_step : float, optional
         Largest step of the solver [s].
+    max_steps : float, optional
+        Largest accepted :func:`expected_steps` (default :data:`MAX_STEPS`).
 
     Returns
     -------
@@ -214,12 +256,14 @@ def simulate(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: float =
     Raises
     ------
     ValueError
-        For a malformed state or time array.
+        For a malformed state or time array, or a run expected to take more
+        than ``max_steps`` solver steps (e.g. a spin of 1e8 rad/s).
     RuntimeError
         If the solver fails.
     """
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
+    check_steps(top, y0, t, rtol, max_step, max_steps)
     state0 = np.concatenate([orientation_state(y0), [0.0, 0.0]])
 
     kernel = rolling_kernel(top)

@@ -35,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .integrals import vector_integrals
 from .kinematics import as_initial_state, euler_to_vector, orientation_state
-from .simulation import ATOL, RTOL, Trajectory, check_times, sample_path, solve
+from .simulation import ATOL, MAX_STEPS, RTOL, Trajectory, check_steps, check_times, sample_path, solve
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
@@ -128,7 +128,7 @@ def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float) -> NDArray:
 
 def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: float, *,
                      v0: ArrayLike | None = None, rtol: float = RTOL, atol: float = ATOL,
-                     max_step: float = np.inf) -> SlidingTrajectory:
+                     max_step: float = np.inf, max_steps: float = MAX_STEPS) -> SlidingTrajectory:
     r"""Integrate a rolling-and-sliding motion with the friction law :math:`F_f = -\mu g_n v_A`.
 
     Parameters
@@ -144,7 +144,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         Initial horizontal velocity of the centre of mass [m/s].  Default:
         the rolling value :math:`-(\omega\times a)_{xy}`, so that the top
         starts without sliding.
-    rtol, atol, max_step : float, optional
+    rtol, atol, max_step, max_steps : float, optional
         Solver settings, as in :func:`ttlib.simulation.simulate`.
 
     Returns
@@ -156,14 +156,15 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Raises
     ------
     ValueError
-        For a bad ``mu`` or ``v0``, or an initial state whose normal force is
-        not positive.
+        For a bad ``mu`` or ``v0``, an initial state whose normal force is
+        not positive, or a run expected to take more than ``max_steps`` steps.
     """
     if isinstance(mu, bool) or not isinstance(mu, Real) or not np.isfinite(mu) or mu < 0:
         raise ValueError(f"mu must be a finite non-negative number, got {mu!r}")
     mu = float(mu)
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
+    check_steps(top, y0, t, rtol, max_step, max_steps)
     vec0 = euler_to_vector(y0)
     omega0, e30 = vec0[:3], vec0[3:]
     if v0 is None:
