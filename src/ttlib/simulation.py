@@ -173,6 +173,11 @@ def check_times(t_eval: ArrayLike) -> NDArray:
     return t
 
 
+def _check_tolerance(name: str, tol: float) -> None:
+    if not (np.isfinite(tol) and tol > 0):
+        raise ValueError(f"{name} must be a positive number, got {tol!r}")
+
+
 def solve(rhs, y0: NDArray, t: NDArray, rtol: float, atol: float, max_step: float,
           events=None):
     """Run DOP853 from ``t[0]`` to ``t[-1]`` with dense output; raise ``RuntimeError`` on failure.
@@ -181,8 +186,7 @@ def solve(rhs, y0: NDArray, t: NDArray, rtol: float, atol: float, max_step: floa
     solver's own steps (fine enough to unwrap the angles).
     """
     for name, tol in (("rtol", rtol), ("atol", atol)):
-        if not (np.isfinite(tol) and tol > 0):
-            raise ValueError(f"{name} must be a positive number, got {tol!r}")
+        _check_tolerance(name, tol)
     sol = solve_ivp(rhs, (t[0], t[-1]), y0, method="DOP853", rtol=rtol, atol=atol,
                     dense_output=True, max_step=max_step, events=events)
     if sol.status == -1:
@@ -208,6 +212,7 @@ def expected_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float = RTOL,
     >>> f"{expected_steps(DEFAULT_TOP, np.array([1.0, 0, 0, 0, 0, 1e8]), np.array([0.0, 2.0])):.1e}"
     '1.6e+09'
     """
+    _check_tolerance("rtol", rtol)
     span = float(t[-1] - t[0])
     rate = float(np.linalg.norm(euler_to_vector(y0)[:3])) + np.sqrt(top.g / top.R)
     steps = 8.0 * (rtol / 1e-13) ** (-1.0 / 8.0) * rate * span
