@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Prepare everything the book and the tests need, idempotently:
-#   1. .venv/ (created with python3 if missing) with the exact pins of
+#   0. the interpreter is checked first: Python 3.11 to 3.13 ($PYTHON, default
+#      python3; or .venv/bin/python if .venv exists);
+#   1. .venv/ (created with $PYTHON if missing) with the exact pins of
 #      requirements.txt and ttlib installed editable from src/;
 #   2. MathJax 3.2.2 (from the npm registry, integrity-checked) in
 #      _vendor/mathjax/, which Sphinx copies to _build/html/mathjax/.
@@ -12,6 +14,21 @@ cd "$ROOT"
 
 PYTHON="${PYTHON:-python3}"
 VENV="$ROOT/.venv"
+
+# ------------------------------------------------------- 0. the interpreter
+# The supported range, as in pyproject.toml's requires-python (the pins of
+# requirements.txt need 3.11 or newer; 3.11, 3.12 and 3.13 are the ones tried).
+PY_MIN="3.11"
+PY_MAX="3.13"
+# The interpreter that will run: the venv's if it exists, else $PYTHON.
+if [[ -x "$VENV/bin/python" ]]; then PY_CHECK="$VENV/bin/python"; else PY_CHECK="$PYTHON"; fi
+py_found="$("$PY_CHECK" -c 'import sys; print("%d.%d.%d" % sys.version_info[:3])' 2>/dev/null || true)"
+if [[ -z "$py_found" ]] || ! "$PY_CHECK" -c "import sys; sys.exit(not ((${PY_MIN/./,}) <= sys.version_info[:2] <= (${PY_MAX/./,})))" 2>/dev/null; then
+    printf '[setup-env] ERROR: %s is Python %s, but Python %s to %s is needed; choose another with e.g. %sPYTHON=/path/to/python3.13 bash scripts/run-tests.sh\n' \
+        "$PY_CHECK" "${py_found:-(not found)}" "$PY_MIN" "$PY_MAX" \
+        "$([[ "$PY_CHECK" == "$VENV/bin/python" ]] && echo "rm -rf .venv; ")" >&2
+    exit 1
+fi
 
 MATHJAX_VERSION="3.2.2"
 # dist.integrity of mathjax@3.2.2 as published on the npm registry
