@@ -51,23 +51,27 @@ browser_deps() {
     /usr/bin/chromium --version
 }
 
-unit_tests() { .venv/bin/python -m pytest tests/; }
+# Both cores busy: pytest-xdist with one worker per logical CPU
+# (TEST_WORKERS=1 for a single process).  --dist loadfile keeps the tests of
+# one file on one worker (module fixtures are computed once); for nbval it keeps
+# all the cells of one notebook on one worker, in order, with one kernel.
+WORKERS="${TEST_WORKERS:-logical}"
 
-notebook_tests() {
-    # Strict nbval: the outputs stored in every notebook under book/ must be
-    # reproduced (pytest.ini keeps _build/ copies out of the collection).
-    shopt -s nullglob globstar
-    local nbs=(book/**/*.ipynb)
-    shopt -u nullglob globstar
-    if [[ ${#nbs[@]} -eq 0 ]]; then
-        echo "no notebooks under book/: nothing for nbval to check" >&2
-        return 1
-    fi
-    .venv/bin/python -m pytest --nbval --nbval-current-env \
-        --nbval-sanitize-with tests/nbval_sanitize.cfg book/
+# Unit and property tests, and the doctests of the library (--doctest-modules).
+unit_tests() {
+    .venv/bin/python -m pytest -n "$WORKERS" --dist loadfile --doctest-modules tests/ src/ttlib
 }
 
-build_book() { bash scripts/build-book.sh; }
+# Strict nbval of every notebook under book/, on every CPU, with NumPy's SIMD
+# dispatch limited to its baseline and OpenBLAS on one thread with an older core
+# type (see scripts/nbval.sh).
+notebook_tests() { bash scripts/nbval.sh; }
+
+# The notebooks were executed once, by nbval, which proved their stored outputs
+# reproduced: the book is built from those stored outputs without executing them
+# again (bash scripts/build-book.sh --stored-outputs).  This stage runs, and
+# reports, even if nbval failed.
+build_book() { bash scripts/build-book.sh --stored-outputs; }
 
 browser_check() { .venv/bin/python tests/tools/browser_check.py _build/html; }
 
@@ -75,9 +79,9 @@ stage "setup-env" setup_env
 # The browser is installed before the unit tests because tests/test_browser_check.py
 # drives it too.
 stage "browser-deps (chromium, chromedriver)" browser_deps
-stage "pytest tests/ (unit and property tests)" unit_tests
+stage "pytest tests/ src/ttlib (unit, property, doctests)" unit_tests
 stage "pytest --nbval book/ (stored notebook outputs)" notebook_tests
-stage "jupyter-book build (-W -n --keep-going)" build_book
+stage "jupyter-book build of the stored outputs" build_book
 stage "browser check of _build/html" browser_check
 
 printf '\n======== [run-tests] summary ========\n'
