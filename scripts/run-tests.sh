@@ -51,15 +51,16 @@ browser_deps() {
     /usr/bin/chromium --version
 }
 
-# Both cores busy: pytest-xdist with one worker per logical CPU
-# (TEST_WORKERS=1 for a single process).  --dist loadfile keeps the tests of
-# one file on one worker (module fixtures are computed once); for nbval it keeps
-# all the cells of one notebook on one worker, in order, with one kernel.
+# Both cores busy: pytest-xdist with one worker per logical CPU (TEST_WORKERS=N
+# to choose).  --dist loadgroup: each test goes to whichever worker is idle,
+# except that tests/conftest.py keeps the tests of a file that share a module or
+# session fixture on one worker (the fixture is computed once).  The nbval
+# stage keeps all the cells of one notebook on one worker (scripts/nbval.sh).
 WORKERS="${TEST_WORKERS:-logical}"
 
 # Unit and property tests, and the doctests of the library (--doctest-modules).
 unit_tests() {
-    .venv/bin/python -m pytest -n "$WORKERS" --dist loadfile --doctest-modules tests/ src/ttlib
+    .venv/bin/python -m pytest -n "$WORKERS" --dist loadgroup --doctest-modules tests/ src/ttlib
 }
 
 # Strict nbval of every notebook under book/, on every CPU, with NumPy's SIMD

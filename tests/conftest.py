@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import Phase, settings, strategies as st
 
 from ttlib import TippeTop
@@ -38,3 +39,17 @@ def euler_states(draw, top: TippeTop, theta_margin: float = 0.05) -> np.ndarray:
     phi_dot = draw(st.floats(-4, 4)) * w0
     omega3 = draw(st.floats(-10, 10)) * w0
     return np.array([theta, phi, psi, theta_dot, phi_dot, omega3])
+
+
+@pytest.hookimpl(tryfirst=True)      # before xdist turns the marks into node-id suffixes
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist ``--dist loadgroup`` (scripts/run-tests.sh): the tests of a file that use a
+    module-, package- or session-scoped fixture stay on one worker, so the fixture is computed once;
+    every other test is free to go to whichever worker is idle."""
+    for item in items:
+        info = getattr(item, "_fixtureinfo", None)
+        if info is None:
+            continue
+        scopes = {d.scope for defs in info.name2fixturedefs.values() for d in defs}
+        if scopes & {"module", "package", "session"}:
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::", 1)[0]))
