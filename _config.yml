@@ -30,7 +30,12 @@ exclude_patterns:
 
 # ------------------------------------------------------------------ execution
 execute:
-  execute_notebooks: force  # every build re-executes every notebook
+  # `bash scripts/build-book.sh` re-executes every notebook (force, not cache:
+  # jupyter-cache keys on the cells' code only, so a change in src/ttlib would
+  # render stale outputs).  The test run's build (`build-book.sh
+  # --stored-outputs`) sets this to off and renders the stored outputs that its
+  # nbval stage has just re-executed and compared.
+  execute_notebooks: force
   timeout: 300              # seconds per cell
   allow_errors: false       # a cell raising an exception fails the build
   run_in_temp: false        # cwd is the notebook's folder (as for nbval)
