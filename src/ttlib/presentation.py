@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from .errata import ERRATA, Erratum
 
-__all__ = ["errata_table"]
+__all__ = ["errata_table", "foundations_table"]
 
 
 def errata_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> str:
@@ -45,3 +45,40 @@ def errata_table(records: tuple[Erratum, ...] = ERRATA, link: bool = True) -> st
         rows.append(f"| `{r.id}` | {sec} | {r.label}: {r.locator} | {printed} | {verdict} | {corr} |"
                     .replace("\n", " "))
     return "\n".join(rows)
+
+
+def foundations_table(rows, columns, uuid: str):
+    r"""A computed table of the introduction and chapters 1–3, as a pandas Styler.
+
+    The rows are shown without the DataFrame's index, left-aligned, with some
+    padding and a rule under the header, so that the page shows a real HTML
+    table instead of printed lines.
+
+    Parameters
+    ----------
+    rows : sequence of sequences
+        The table's rows (values as they are to be shown; format numbers first).
+    columns : sequence of str or pandas.MultiIndex
+        The column headers.
+    uuid : str
+        The id prefix of the generated HTML; fixed, so that the output is the
+        same on every run (pandas would otherwise draw a random one).
+
+    Returns
+    -------
+    pandas.io.formats.style.Styler
+
+    Examples
+    --------
+    >>> html = foundations_table([("m", "0.02")], ["symbol", "value"], "doc").to_html()
+    >>> "T_doc" in html and "<th" in html
+    True
+    """
+    import pandas as pd
+
+    frame = pd.DataFrame(list(rows), columns=columns)
+    styles = [
+        {"selector": "th, td", "props": "padding: 0.15em 0.8em; text-align: left;"},
+        {"selector": "thead th", "props": "border-bottom: 1px solid #888;"},
+    ]
+    return frame.style.hide(axis="index").set_uuid(uuid).set_table_styles(styles)
