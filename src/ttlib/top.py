@@ -124,7 +124,8 @@ def _default_top() -> TippeTop:
 
 
 #: The book's default top: m = 0.02 kg, R = 0.02 m, α = 0.3, I3 = 0.4 mR²,
-#: I1 = 0.94 I3 (β = 2.5, γ = 0.94), the values used for the simulations in
-#: N. Rutstam, SIGMA 8 (2012) 019.  It satisfies 1 − α < γ < 1 + α, the
+#: I1 = 0.94 I3 (β = 2.5, γ = 0.94), the values for which N. Rutstam, SIGMA 8
+#: (2012) 019, draws his Figs. 3–4 (whose λ axis is the book's λ = −L·a/R).
+#: It satisfies 1 − α < γ < 1 + α, the
 #: condition under which a tippe top inverts.
 DEFAULT_TOP: TippeTop = _default_top()
