@@ -2,10 +2,12 @@
 formula, places by the paper's published numbers, tables with the right rows."""
 import re
 
+import pandas as pd
 import pytest
 
 from ttlib import errata, paper
 from ttlib.errata import Evidence
+from ttlib.presentation import foundations_table
 from ttlib.presentation import (
     ERRATA_DISPLAY_EM, errata_by_section, errata_cite, errata_counts, errata_evidence,
     errata_formulas, errata_overview, errata_place, errata_plain, errata_reproduced,
@@ -129,3 +131,21 @@ def test_evidence_and_formulas_text():
     f = errata_formulas(r)
     assert f.count("$$") == 4 and "Corrected formula:" in f
     assert errata_formulas(errata.by_id("eq-routh")).count("$$") == 2
+
+
+
+
+def test_foundations_table_shows_rows_without_index_and_is_reproducible():
+    rows = [("mass", 0.02, "kg"), ("radius", 0.02, "m")]
+    html = foundations_table(rows, ["quantity", "value", "unit"], "t").to_html()
+    assert html == foundations_table(rows, ["quantity", "value", "unit"], "t").to_html()
+    assert html.count("<tr>") == 3                      # header and two rows
+    assert "mass" in html and "radius" in html and "unit" in html
+    assert "row_heading" not in html                     # no index column
+    assert "T_t" in html                                 # the fixed id prefix
+
+
+def test_foundations_table_accepts_two_level_headers():
+    cols = pd.MultiIndex.from_tuples([("evaluations", "vector"), ("evaluations", "Euler")])
+    html = foundations_table([(960, 9400)], cols, "u").to_html()
+    assert html.count("evaluations") == 1 and "Euler" in html
