@@ -106,7 +106,53 @@ class TippeTop:
     @classmethod
     def from_ratios(cls, *, m: float, R: float, alpha: float, beta: float, gamma: float,
                     g: float = 9.81) -> "TippeTop":
-        r"""Build a top from :math:`\alpha`, :math:`\beta = mR^2/I_3` and :math:`\gamma = I_1/I_3`."""
+        r"""Build a top from :math:`\alpha`, :math:`\beta = mR^2/I_3` and :math:`\gamma = I_1/I_3`.
+
+        The moments of inertia are :math:`I_3 = mR^2/\beta` and
+        :math:`I_1 = \gamma I_3`; the other parameters are checked by
+        :class:`TippeTop` itself.
+
+        Parameters
+        ----------
+        m : float
+            Mass [kg], ``m > 0``.
+        R : float
+            Radius of the sphere [m], ``R > 0``.
+        alpha : float
+            Offset of the centre of mass in units of ``R`` [-], ``alpha > 0``.
+        beta : float
+            :math:`\beta = mR^2/I_3` [-], ``beta > 0``.
+        gamma : float
+            :math:`\gamma = I_1/I_3` [-], ``gamma >= 1/2`` (from ``I3 <= 2 I1``).
+        g : float, optional
+            Gravitational acceleration [m/s²], ``g >= 0``; default 9.81.
+
+        Returns
+        -------
+        TippeTop
+            The top with :math:`I_3 = mR^2/\beta`, :math:`I_1 = \gamma I_3`.
+
+        Raises
+        ------
+        ValueError
+            If ``beta`` or ``gamma`` is not a finite real number or not
+            positive, or if :class:`TippeTop` rejects the resulting parameters
+            (``m``, ``R``, ``alpha`` not finite and positive, ``g < 0``, or
+            ``gamma < 1/2``, i.e. ``I3 > 2 I1``).
+
+        Examples
+        --------
+        The book's default top (:data:`DEFAULT_TOP`) has β = 2.5 and γ = 0.94:
+
+        >>> import math
+        >>> top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.3, beta=2.5, gamma=0.94)
+        >>> math.isclose(top.I3, DEFAULT_TOP.I3), math.isclose(top.I1, DEFAULT_TOP.I1)
+        (True, True)
+        >>> TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.3, beta=2.5, gamma=0.0)
+        Traceback (most recent call last):
+            ...
+        ValueError: gamma must be positive, got 0.0
+        """
         beta = _check_real("beta", beta)
         gamma = _check_real("gamma", gamma)
         if beta <= 0.0:
