@@ -84,13 +84,42 @@ def vertical_spin_characteristic(pole: int) -> dict:
     :math:`b = 0` and so :math:`\delta\dot\omega = M_0^{-1}\delta b`.  The
     perturbations of :math:`\omega_z` and :math:`\hat 3_z` decouple (to first order
     :math:`\delta\hat 3_z = 0` by :math:`|\hat 3| = 1`, and :math:`\delta\dot\omega_z = 0`).
+    The result is cached per pole.
+
+    Parameters
+    ----------
+    pole : {+1, -1}
+        +1 for the spin at θ = 0 (centre of mass low), -1 for θ = π (inverted).
 
     Returns
     -------
     dict
-        ``jacobian`` (4×4 in :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)`),
-        ``charpoly`` (in ``s``), ``p``, ``q`` (:math:`s^4 + ps^2 + q`),
-        ``symbols`` ``(s, omega_3)``.
+        ``jacobian`` (sympy 4×4 matrix in :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)`
+        [1/s]), ``charpoly`` (in ``s``, factored), ``p`` [1/s²], ``q`` [1/s⁴]
+        (:math:`s^4 + ps^2 + q`), ``symbols`` ``(s, omega_3)``; the parameters are
+        the symbols of :mod:`ttlib.symbolic` (``m, R, alpha, I1, I3, g``).
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    The symbolic p and q agree with the closed form of
+    :func:`vertical_spin_coefficients` (module docstring):
+
+    >>> from ttlib import symbolic as Sy
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> c = vertical_spin_characteristic(-1)
+    >>> s, w = c["symbols"]
+    >>> at = {Sy.m: top.m, Sy.R: top.R, Sy.alpha: top.alpha, Sy.I1: top.I1, Sy.I3: top.I3,
+    ...       Sy.g: top.g, w: 30.0}
+    >>> p, q = vertical_spin_coefficients(top, 30.0, -1)
+    >>> round(float(c["p"].subs(at)) / p, 12), round(float(c["q"].subs(at)) / q, 12)
+    (1.0, 1.0)
+    >>> c["jacobian"].shape
+    (4, 4)
     """
     sg = check_pole(pole)
     m, R, al, I1, I3, g = Sy.m, Sy.R, Sy.alpha, Sy.I1, Sy.I3, Sy.g
@@ -125,6 +154,35 @@ def vertical_spin_threshold_symbolic(pole: int) -> sp.Expr:
     for :math:`\omega_3^2`.  At θ = π it is
     :math:`4mgR\alpha(I_1 + mR^2(1+\alpha)^2)/(I_3 + mR^2(1+\alpha))^2`; at θ = 0 the
     only root is :math:`\omega_3^2 = 0` (stable for every spin), returned as 0.
+
+    Parameters
+    ----------
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`\omega_c^2` [rad²/s²] in the symbols ``m, R, alpha, I1, I3, g`` of
+        :mod:`ttlib.symbolic`, factored; ``0`` at θ = 0.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    At the default top it is the square of :func:`vertical_spin_threshold`:
+
+    >>> from ttlib import symbolic as Sy
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> w2 = vertical_spin_threshold_symbolic(-1)
+    >>> at = {Sy.m: top.m, Sy.R: top.R, Sy.alpha: top.alpha, Sy.I1: top.I1, Sy.I3: top.I3, Sy.g: top.g}
+    >>> round(float(w2.subs(at)) / vertical_spin_threshold(top, -1) ** 2, 12)
+    1.0
+    >>> vertical_spin_threshold_symbolic(+1)
+    0
     """
     c = vertical_spin_characteristic(pole)
     _, w = c["symbols"]
@@ -149,13 +207,24 @@ def vertical_spin_energy_criterion(pole: int) -> dict:
     :math:`\partial^2_\theta V = V_1`; the square root :math:`\sqrt{I_3^2 d(z)}` in V is replaced
     by its Taylor polynomial of second order in ε, exact to the order needed; V is then a
     rational function of ε and :math:`V_1` follows from the two lowest coefficients of its
-    numerator and denominator.
+    numerator and denominator.  The result is cached per pole.
+
+    Parameters
+    ----------
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
 
     Returns
     -------
     dict
-        ``d2V`` (in ``omega_3`` and the parameters), ``threshold`` (the ω3² where it vanishes, or 0
-        if it is positive for every spin), ``symbols`` ``(omega_3,)``.
+        ``d2V`` (sympy expression in ``omega_3`` and the parameters of
+        :mod:`ttlib.symbolic`, [J/rad²]), ``threshold`` (the ω3² [rad²/s²] where it
+        vanishes, or 0 if it is positive for every spin), ``symbols`` ``(omega_3,)``.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
     """
     sg = check_pole(pole)
     sep = Sy.separation()
@@ -192,9 +261,42 @@ def _KJ(top: "TippeTop", pole: int) -> tuple[float, float]:
 
 
 def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int):
-    r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` [1/s², 1/s⁴] (closed form of the module docstring).
+    r"""p and q of the characteristic polynomial :math:`s^4 + ps^2 + q` of the linearised vertical spin.
 
-    Vectorised over ``omega3`` [rad/s].
+    The closed form of the module docstring,
+    :math:`p = (J^2\omega_3^2 + 2\sigma mgR\alpha K)/K^2`,
+    :math:`q = (mgR\alpha/K)^2` with :math:`K = I_1 + mR^2(\alpha - \sigma)^2`,
+    :math:`J = I_3 + mR^2(1 - \sigma\alpha)`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : float or ndarray
+        Spin :math:`\omega_3` [rad/s], any shape (not checked for finiteness).
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    p : float or ndarray
+        [1/s²], the shape of ``omega3``.
+    q : float
+        [1/s⁴], independent of the spin.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    At θ = 0 without spin :math:`p^2 = 4q` (a double root :math:`s^2 = -mgR\alpha/K`):
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> p, q = vertical_spin_coefficients(top, 0.0, +1)
+    >>> round(p**2 / (4 * q), 12)
+    1.0
     """
     pole = check_pole(pole)
     K, J = _KJ(top, pole)
@@ -205,8 +307,46 @@ def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int):
 def vertical_spin_threshold(top: "TippeTop", pole: int) -> float:
     r"""The critical spin :math:`\omega_c` [rad/s] above which the vertical spin at ``pole`` is spectrally stable.
 
-    :math:`\omega_c = 2\sqrt{mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}/(I_3 + mR^2(1+\alpha))` at θ = π
-    (``pole=-1``); 0 at θ = 0 (``pole=+1``), stable for every spin.
+    .. math::
+
+       \omega_c = \frac{2\sqrt{mgR\alpha\,(I_1 + mR^2(1+\alpha)^2)}}{I_3 + mR^2(1+\alpha)}
+
+    at θ = π (``pole=-1``); 0 at θ = 0 (``pole=+1``), stable for every spin.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    float
+        :math:`\omega_c` [rad/s], ``>= 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    See Also
+    --------
+    vertical_spin_threshold_symbolic : :math:`\omega_c^2` derived in sympy.
+    ttlib.asymptotics.vertical_spin_lambda_threshold : The sliding top's threshold, in λ.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> f"{vertical_spin_threshold(top, -1):.6g}", vertical_spin_threshold(top, +1)
+    ('20.5129', 0.0)
+
+    At :math:`\omega_c` the discriminant :math:`p^2 - 4q` of
+    :func:`vertical_spin_coefficients` vanishes:
+
+    >>> p, q = vertical_spin_coefficients(top, vertical_spin_threshold(top, -1), -1)
+    >>> abs(p**2 - 4 * q) < 1e-12 * p**2
+    True
     """
     pole = check_pole(pole)
     if pole == 1:
@@ -222,6 +362,40 @@ def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int, h: float =
     :math:`\hat 3_z = \sigma`: normalised to first order), steps ``h`` times the
     natural scales :math:`\sqrt{g/R} + |\omega_3|` and 1.  Independent of the sympy
     derivation (which the tests compare it with).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : float
+        Spin :math:`\omega_3` [rad/s].
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+    h : float, optional
+        Relative step of the central differences [-]; default 1e-6.
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+        :math:`\partial(\dot\omega_x, \dot\omega_y, \dot{\hat 3}_x, \dot{\hat 3}_y)/
+        \partial(\omega_x, \omega_y, \hat 3_x, \hat 3_y)` [1/s in the ω-ω and 3-3 blocks,
+        1/s² and 1 in the others].
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1, or ``omega3`` is not finite.
+
+    Examples
+    --------
+    Its eigenvalues are those of the closed form (:func:`vertical_spin_eigenvalues`):
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> ev = np.linalg.eigvals(vertical_spin_jacobian(top, 100.0, -1))
+    >>> exact = vertical_spin_eigenvalues(top, 100.0, -1)
+    >>> bool(np.allclose(np.sort(ev.imag), np.sort(exact.imag), rtol=1e-6))
+    True
     """
     pole = check_pole(pole)
     omega3 = float(omega3)
@@ -241,9 +415,45 @@ def vertical_spin_jacobian(top: "TippeTop", omega3: float, pole: int, h: float =
 def vertical_spin_eigenvalues(top: "TippeTop", omega3, pole: int) -> NDArray:
     r"""The four eigenvalues [1/s] of the linearised vertical spin, from the closed-form :math:`s^4 + ps^2 + q`.
 
-    Vectorised over ``omega3``: returns shape ``omega3.shape + (4,)``,
-    :math:`s = \pm\sqrt{(-p \pm\sqrt{p^2 - 4q})/2}` (complex square roots), each row sorted by
+    Vectorised over ``omega3``:
+    :math:`s = \pm\sqrt{(-p \pm\sqrt{p^2 - 4q})/2}` (complex square roots, with
+    :math:`p^2 - 4q` in a factored form free of cancellation), each row sorted by
     real part, then imaginary part.  Stable spins have all real parts 0.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : array_like, shape S
+        Spin :math:`\omega_3` [rad/s].
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    ndarray, shape S + (4,), complex
+        The eigenvalues [1/s].
+
+    Raises
+    ------
+    ValueError
+        If ``omega3`` is not finite or ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    The spin at θ = 0 is stable (purely imaginary roots); the inverted spin below
+    :math:`\omega_c` (:func:`vertical_spin_threshold`) has a root with positive
+    real part:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> vertical_spin_eigenvalues(top, [50.0, 100.0], +1).shape
+    (2, 4)
+    >>> bool(np.all(vertical_spin_eigenvalues(top, [50.0, 100.0], +1).real == 0))
+    True
+    >>> s = vertical_spin_eigenvalues(top, 0.9 * vertical_spin_threshold(top, -1), -1)
+    >>> bool(s[-1].real > 0)
+    True
     """
     w = np.asarray(omega3, dtype=float)
     if not np.all(np.isfinite(w)):
@@ -265,7 +475,36 @@ def _discriminant(top: "TippeTop", omega3, pole: int):
 
 
 def vertical_spin_stable(top: "TippeTop", omega3: float, pole: int) -> bool:
-    r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`."""
+    r"""Whether the vertical spin is spectrally stable: :math:`p > 0` and :math:`p^2 \ge 4q`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : float
+        Spin :math:`\omega_3` [rad/s].
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+
+    Returns
+    -------
+    bool
+        True if all four eigenvalues (:func:`vertical_spin_eigenvalues`) are imaginary.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> w_c = vertical_spin_threshold(top, -1)
+    >>> vertical_spin_stable(top, 1.01 * w_c, -1), vertical_spin_stable(top, 0.99 * w_c, -1)
+    (True, False)
+    >>> vertical_spin_stable(top, 0.0, +1)
+    True
+    """
     pole = check_pole(pole)
     p, _ = vertical_spin_coefficients(top, float(omega3), pole)
     return bool(p > 0 and _discriminant(top, float(omega3), pole) >= 0)
@@ -296,10 +535,39 @@ def tumbling_rates(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray]
     :func:`ttlib.asymptotics.tumbling_eigenvalues`) raise ``ValueError``, and
     also require 0 < θ < π, where the Euler-angle state is regular.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : array_like
+        Inclinations θ [rad], any shape, in [0, π].
+
     Returns
     -------
     phi_dot, omega3 : ndarray
-        [rad/s], with the shape of ``theta``.
+        [rad/s], with the shape of ``theta``; NaN where there is no tumbling motion.
+
+    Raises
+    ------
+    ValueError
+        If any θ is not finite or lies outside [0, π].
+
+    Examples
+    --------
+    At θ = π/2 the formula reduces to :math:`\dot\varphi = \sqrt{mgR/I_3}`,
+    :math:`\omega_3 = -\alpha\dot\varphi`:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top, TippeTop
+    >>> phi_dot, omega3 = tumbling_rates(top, np.pi / 2)
+    >>> bool(np.isclose(phi_dot, np.sqrt(top.mgR / top.I3))), bool(np.isclose(omega3, -top.alpha * phi_dot))
+    (True, True)
+
+    A top with :math:`\gamma < 1 - \alpha` has no tumbling motion near θ = 0:
+
+    >>> low = TippeTop.from_ratios(m=0.02, R=0.02, alpha=0.3, beta=2.5, gamma=0.6)
+    >>> tumbling_rates(low, [0.0, np.pi / 2])[0].round(4)
+    array([    nan, 35.0179])
     """
     th = np.asarray(theta, dtype=float)
     if np.any(~np.isfinite(th)) or np.any((th < 0) | (th > np.pi)):
@@ -314,11 +582,33 @@ def tumbling_rates(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray]
 def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
     r"""The azimuthal rate φ̇ > 0 [rad/s] of the tumbling motion at θ0 (:func:`tumbling_rates`).
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : float
+        Inclination [rad], ``0 < theta0 < pi``.
+
+    Returns
+    -------
+    float
+        :math:`\dot\varphi = \sqrt{mgR\alpha/(I_1\cos\theta_0 + I_3(\alpha-\cos\theta_0))}` [rad/s].
+
     Raises
     ------
     ValueError
         If θ0 is not in (0, π) or :math:`I_1\cos\theta_0 + I_3(\alpha-\cos\theta_0) \le 0`
         (no tumbling motion at that inclination).
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> f"{tumbling_phi_dot(top, 2.0):.6g}"
+    '33.6457'
+    >>> tumbling_phi_dot(top, 0.0)
+    Traceback (most recent call last):
+        ...
+    ValueError: theta0 must lie strictly between 0 and pi, got 0.0
     """
     theta0 = float(theta0)
     if not (np.isfinite(theta0) and 0.0 < theta0 < np.pi):
@@ -333,12 +623,38 @@ def tumbling_phi_dot(top: "TippeTop", theta0: float) -> float:
 
 
 def tumbling_state(top: "TippeTop", theta0: float) -> NDArray:
-    """Euler state ``(theta0, 0, 0, 0, phi_dot, omega3)`` of the tumbling motion at θ0 (:func:`tumbling_rates`).
+    r"""Euler state ``(theta0, 0, 0, 0, phi_dot, omega3)`` of the tumbling motion at θ0 (:func:`tumbling_rates`).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : float
+        Inclination [rad], ``0 < theta0 < pi``.
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        :math:`(\theta, \varphi, \psi, \dot\theta, \dot\varphi, \omega_3)` [rad, rad/s].
 
     Raises
     ------
     ValueError
         As :func:`tumbling_phi_dot`.
+
+    Examples
+    --------
+    The centre of mass is at rest (:func:`ttlib.kinematics.euler_to_vector` gives ω and
+    :math:`\hat 3`; :math:`v_{CM} = -\omega\times a`):
+
+    >>> import numpy as np
+    >>> from ttlib.kinematics import euler_to_vector
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> y = euler_to_vector(tumbling_state(top, 2.0))
+    >>> omega, e3 = y[:3], y[3:]
+    >>> a = top.R * (top.alpha * e3 - np.array([0.0, 0.0, 1.0]))
+    >>> bool(np.allclose(np.cross(omega, a), 0.0, atol=1e-12))
+    True
     """
     tumbling_phi_dot(top, theta0)
     phd, w3 = tumbling_rates(top, float(theta0))
@@ -352,7 +668,40 @@ def precession_jacobian(top: "TippeTop", theta0: float, phi_dot: float, omega3: 
 
     φ and ψ are cyclic, so a precession is an equilibrium of the reduced system
     :math:`(\dot\theta, \ddot\theta, \ddot\varphi, \dot\omega_3)` of
-    :func:`ttlib.equations.euler_rhs`; central differences with relative steps ``h``.
+    :func:`ttlib.equations.euler_rhs`; central differences with relative steps ``h``
+    (of 1 rad for θ and of :math:`\sqrt{g/R} + |\dot\varphi| + |\omega_3|` for the rates).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : float
+        Inclination of the precession [rad], ``0 < theta0 < pi``.
+    phi_dot : float
+        Precession rate φ̇ [rad/s] (with ``omega3`` a precession, e.g. from
+        :func:`ttlib.special.precession_omega3`; not checked).
+    omega3 : float
+        Spin ω3 [rad/s].
+    h : float, optional
+        Relative step [-]; default 1e-6.
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+        :math:`\partial(\dot\theta, \ddot\theta, \ddot\varphi, \dot\omega_3)/
+        \partial(\theta, \dot\theta, \dot\varphi, \omega_3)` in SI units.
+
+    Raises
+    ------
+    ValueError
+        If θ0 is not finite or not in (0, π).
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> theta0, _, _, _, phi_dot, omega3 = tumbling_state(top, 2.0)
+    >>> precession_jacobian(top, theta0, phi_dot, omega3).shape
+    (4, 4)
     """
     theta0 = float(theta0)
     if not (np.isfinite(theta0) and 0.0 < theta0 < np.pi):
@@ -372,7 +721,46 @@ def precession_jacobian(top: "TippeTop", theta0: float, phi_dot: float, omega3: 
 
 
 def precession_eigenvalues(top: "TippeTop", theta0: float, phi_dot: float, omega3: float) -> NDArray:
-    """Eigenvalues [1/s] of :func:`precession_jacobian`, sorted by |value| (two are ~0)."""
+    r"""Eigenvalues [1/s] of :func:`precession_jacobian`, sorted by modulus (two are ~0).
+
+    The two vanishing eigenvalues belong to the neighbouring precessions; a stable
+    precession has the other two at :math:`\pm i\nu`, ν the nutation frequency.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : float
+        Inclination of the precession [rad], ``0 < theta0 < pi``.
+    phi_dot : float
+        Precession rate φ̇ [rad/s].
+    omega3 : float
+        Spin ω3 [rad/s].
+
+    Returns
+    -------
+    ndarray, shape (4,), complex
+        The eigenvalues [1/s], by increasing modulus.
+
+    Raises
+    ------
+    ValueError
+        If θ0 is not finite or not in (0, π).
+
+    Examples
+    --------
+    The tumbling motion at θ0 = 2 rad of the default top nutates with
+    ν ≈ 32.1 rad/s:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> theta0, _, _, _, phi_dot, omega3 = tumbling_state(top, 2.0)
+    >>> ev = precession_eigenvalues(top, theta0, phi_dot, omega3)
+    >>> bool(np.all(np.abs(ev[:2]) < 1e-6)), bool(np.allclose(ev[2:].real, 0.0, atol=1e-6))
+    (True, True)
+    >>> f"{abs(ev[3].imag):.4g}"
+    '32.13'
+    """
     ev = np.linalg.eigvals(precession_jacobian(top, theta0, phi_dot, omega3))
     return ev[np.argsort(np.abs(ev))]
 
@@ -380,8 +768,31 @@ def precession_eigenvalues(top: "TippeTop", theta0: float, phi_dot: float, omega
 def precession_is_stable(top: "TippeTop", theta0: float, phi_dot: float, omega3: float) -> bool:
     r"""Whether the precession is a strict local minimum of V: :math:`V''(\theta_0) > 0` at its own (D, λ).
 
-    :math:`V''` by central differences of the exact complex-step derivative
-    (:func:`ttlib.atlas.dV_dtheta`).
+    :math:`V''` by central differences (step :math:`10^{-6}\max(\theta_0, 10^{-3})`) of
+    the exact complex-step derivative :func:`ttlib.potential.dV_dtheta`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta0 : float
+        Inclination of the precession [rad], ``0 < theta0 < pi`` (not checked).
+    phi_dot : float
+        Precession rate φ̇ [rad/s].
+    omega3 : float
+        Spin ω3 [rad/s].
+
+    Returns
+    -------
+    bool
+        True if :math:`V''(\theta_0) > 0` (stable within its (D, λ)).
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> theta0, _, _, _, phi_dot, omega3 = tumbling_state(top, 2.0)
+    >>> precession_is_stable(top, theta0, phi_dot, omega3)
+    True
     """
     from .atlas import dV_dtheta
     from .integrals import integrals
@@ -395,12 +806,46 @@ def precession_is_stable(top: "TippeTop", theta0: float, phi_dot: float, omega3:
 def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int, tilt: float = 1e-3):
     r"""Simulate the vertical spin at ``pole`` with spin ω3 [rad/s] started with the axis tilted by ``tilt`` [rad].
 
-    Initial Euler state :math:`(\theta_{\rm pole} \mp {\rm tilt}, 0, 0, 0, 0, \omega_3)`
-    (:func:`ttlib.simulation.simulate`, the vector form, regular at the pole).
+    Initial Euler state :math:`(\theta_{\rm pole} \pm {\rm tilt}, 0, 0, 0, 0, \omega_3)`
+    (θ = tilt at θ = 0, π − tilt at θ = π), integrated by
+    :func:`ttlib.simulation.simulate` (the vector form, regular at the pole).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : float
+        Spin ω3 [rad/s].
+    t_eval : array_like, shape (n,)
+        Output times [s], increasing, starting at the initial time.
+    pole : {+1, -1}
+        +1 for θ = 0, -1 for θ = π.
+    tilt : float, optional
+        Initial tilt of the axis from the vertical [rad], ``0 < tilt < pi/2``;
+        default 1e-3.
 
     Returns
     -------
     ttlib.simulation.Trajectory
+        The rolling trajectory at the times ``t_eval``.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1, ``tilt`` is not in (0, π/2), or
+        :func:`ttlib.simulation.simulate` rejects ``omega3`` or ``t_eval``.
+
+    Examples
+    --------
+    Above :math:`\omega_c` the inverted spin stays near θ = π, below it the axis falls away:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> w_c, t = vertical_spin_threshold(top, -1), np.linspace(0.0, 0.5, 6)
+    >>> bool(np.all(np.pi - perturbed_vertical_spin(top, 1.5 * w_c, t, -1).theta < 2e-3))
+    True
+    >>> bool(np.pi - perturbed_vertical_spin(top, 0.5 * w_c, t, -1).theta[-1] > 2e-2)
+    True
     """
     from .simulation import simulate
     pole = check_pole(pole)
@@ -414,16 +859,43 @@ def perturbed_vertical_spin(top: "TippeTop", omega3: float, t_eval, pole: int, t
 def tumbling_integrals(top: "TippeTop", theta: ArrayLike, sign: int = 1):
     r"""(D, λ, E) of the tumbling motions at the inclinations ``theta`` [rad] (vectorised).
 
-    ``sign=+1`` for φ̇ > 0 (:func:`tumbling_rates`), ``-1`` for the mirror image.
+    ``sign=+1`` for φ̇ > 0 (:func:`tumbling_rates`), ``-1`` for the mirror image;
+    the integrals by :func:`ttlib.integrals.integrals` with θ̇ = 0.
     θ ∈ [0, π]; inclinations without a tumbling motion give NaN (the policy of
     :func:`tumbling_rates`).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : array_like
+        Inclinations θ [rad], any shape, in [0, π].
+    sign : {+1, -1}, optional
+        The sign of φ̇; default +1.
 
     Returns
     -------
     D, lam : ndarray
-        [kg m²/s]
+        Routh's and Jellett's integrals [kg m²/s], the shape of ``theta``.
     E : ndarray
-        [J]
+        Energy [J].
+
+    Raises
+    ------
+    ValueError
+        If ``sign`` is not +1 or -1, or a θ is not finite or outside [0, π].
+
+    Examples
+    --------
+    The mirror image has the opposite D and λ and the same energy; the centre of
+    mass is at rest, so E is the rotational energy plus :math:`mgR(1-\alpha\cos\theta)`:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> D, lam, E = tumbling_integrals(top, [0.5, 2.0])
+    >>> Dm, lamm, Em = tumbling_integrals(top, [0.5, 2.0], sign=-1)
+    >>> bool(np.allclose(Dm, -D)), bool(np.allclose(lamm, -lam)), bool(np.allclose(Em, E))
+    (True, True, True)
     """
     from .integrals import integrals
     sign = check_sign(sign)
