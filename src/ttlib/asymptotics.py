@@ -86,10 +86,11 @@ def symbolic_linearisation(pole: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, s
     :math:`m\dot v = F_{xy}`, with :math:`F = g_n(\hat z - \mu v_A)`,
     :math:`v_A = v + \omega\times a`, :math:`v_z = -R\alpha(\omega\times\hat 3)_z`,
     and :math:`g_n = mg` (:math:`g_n - mg = m\ddot s_z` is quadratic at the pole).
+    The result is cached per pole.
 
     Parameters
     ----------
-    pole : int
+    pole : {+1, -1}
         +1 for θ = 0, -1 for θ = π.
 
     Returns
@@ -102,6 +103,11 @@ def symbolic_linearisation(pole: int) -> tuple[sp.Matrix, sp.Matrix, dict[str, s
         :math:`[[a, -b], [b, a]]`, i.e. :math:`a+ib`; checked).
     symbols : dict
         ``m, R, alpha, I1, I3, g, mu, omega3``.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
     """
     pole = check_pole(pole)
     m, R, al, I1, I3, g, mu = sp.symbols("m R alpha I_1 I_3 g mu", positive=True)
@@ -153,9 +159,11 @@ def linearised_sliding_matrix(top: "TippeTop", omega3: ArrayLike, pole: int, mu:
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     omega3 : array_like, shape S
         Spin :math:`\omega\cdot\hat 3` [rad/s].
-    pole : int
+    pole : {+1, -1}
         +1 (θ = 0) or -1 (θ = π).
     mu : float
         Friction coefficient [s/m], ``mu >= 0``.
@@ -163,6 +171,19 @@ def linearised_sliding_matrix(top: "TippeTop", omega3: ArrayLike, pole: int, mu:
     Returns
     -------
     ndarray, shape S + (3, 3), complex
+        M [1/s, with the units of ξ's components].
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1, ``mu`` is not a finite non-negative number,
+        or ``omega3`` is not finite.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> linearised_sliding_matrix(top, [10.0, 20.0], +1, 0.3).shape
+    (2, 3, 3)
     """
     pole = check_pole(pole)
     mu = check_mu(mu)
@@ -181,16 +202,81 @@ def linearised_sliding_eigenvalues(top: "TippeTop", omega3: ArrayLike, pole: int
     conjugates.  The spin is asymptotically stable (linearly) if all real
     parts are negative.  Vectorised over ``omega3``.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : array_like, shape S
+        Spin :math:`\omega\cdot\hat 3` [rad/s].
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+
     Returns
     -------
     ndarray, shape S + (3,), complex
+        The eigenvalues of :func:`linearised_sliding_matrix` [1/s].
+
+    Raises
+    ------
+    ValueError
+        As :func:`linearised_sliding_matrix`.
+
+    Examples
+    --------
+    A fast inverted spin, :math:`|\lambda| > \lambda_-`, is asymptotically stable:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> ev = linearised_sliding_eigenvalues(top, 50.0, -1, 0.3)
+    >>> abs(float(vertical_spin_lambda(top, 50.0, -1))) > inverted_spin_threshold(top)
+    True
+    >>> bool(np.all(ev.real < 0)), bool(np.all(np.diff(ev.real) <= 0))
+    (True, True)
     """
     ev = np.linalg.eigvals(linearised_sliding_matrix(top, omega3, pole, mu))
     return np.take_along_axis(ev, np.argsort(-ev.real, axis=-1), axis=-1)
 
 
 def growth_rate(top: "TippeTop", omega3: ArrayLike, pole: int, mu: float) -> NDArray:
-    r"""The largest real part of the eigenvalues [1/s] (negative: asymptotically stable), vectorised over ω3."""
+    r"""The largest real part of the eigenvalues [1/s] (negative: asymptotically stable), vectorised over ω3.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : array_like, shape S
+        Spin :math:`\omega\cdot\hat 3` [rad/s].
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+
+    Returns
+    -------
+    ndarray, shape S
+        :math:`\max\operatorname{Re}s` over :func:`linearised_sliding_eigenvalues` [1/s].
+
+    Raises
+    ------
+    ValueError
+        As :func:`linearised_sliding_matrix`.
+
+    Examples
+    --------
+    It changes sign where :math:`|\lambda|` crosses :math:`\lambda_+`
+    (:func:`vertical_spin_lambda_threshold`), i.e. at
+    :math:`\omega_3 = \lambda_+/((1-\alpha)I_3)`: the spin at θ = 0 is stable below and
+    unstable above, for any μ > 0.
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> w = vertical_spin_lambda_threshold(top, +1) / ((1 - top.alpha) * top.I3)
+    >>> [bool(x < 0) for x in growth_rate(top, [0.9 * w, 1.1 * w], +1, 0.3)]
+    [True, False]
+    >>> [bool(x < 0) for x in growth_rate(top, [0.9 * w, 1.1 * w], +1, 0.05)]
+    [True, False]
+    """
     return linearised_sliding_eigenvalues(top, omega3, pole, mu)[..., 0].real
 
 
@@ -203,6 +289,33 @@ def pole_wobble_period(top: "TippeTop", omega3: float, pole: int, mu: float) -> 
     died out, :math:`|e_x+ie_y|` oscillates with the beat period
     :math:`2\pi/|\operatorname{Im}s_1 - \operatorname{Im}s_2|` of the two modes with
     the largest real parts.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : float
+        Spin :math:`\omega\cdot\hat 3` [rad/s].
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+
+    Returns
+    -------
+    float
+        The beat period [s] (``inf`` if the two imaginary parts coincide).
+
+    Raises
+    ------
+    ValueError
+        As :func:`linearised_sliding_matrix`.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> f"{pole_wobble_period(top, 13.7, +1, 0.3):.4g}"
+    '0.2179'
     """
     ev = linearised_sliding_eigenvalues(top, float(omega3), pole, mu)
     return float(2.0 * np.pi / abs(ev[0].imag - ev[1].imag))
@@ -210,10 +323,39 @@ def pole_wobble_period(top: "TippeTop", omega3: float, pole: int, mu: float) -> 
 
 # ----------------------------------------------------------------------------- vertical spins
 def vertical_spin_lambda(top: "TippeTop", omega3: ArrayLike, pole: int) -> NDArray:
-    r"""Jellett's λ [kg m²/s] of the vertical spin with spin ω3 at a pole: :math:`\lambda = -(\alpha - \pm1)I_3\omega_3`.
+    r"""Jellett's λ [kg m²/s] of the vertical spin with spin ω3 at a pole: :math:`\lambda = -(\alpha - \sigma)I_3\omega_3`.
 
-    θ = 0 (``pole=+1``): :math:`(1-\alpha)I_3\omega_3`; θ = π (``pole=-1``):
-    :math:`-(1+\alpha)I_3\omega_3`.  Vectorised over ``omega3``.
+    θ = 0 (``pole=+1``, σ = 1): :math:`(1-\alpha)I_3\omega_3`; θ = π
+    (``pole=-1``, σ = −1): :math:`-(1+\alpha)I_3\omega_3`.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3 : array_like
+        Spin :math:`\omega\cdot\hat 3` [rad/s], any shape.
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+
+    Returns
+    -------
+    ndarray, shape of ``omega3``
+        λ [kg m²/s].
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    Examples
+    --------
+    It agrees with :func:`ttlib.integrals.integrals` at θ = 0:
+
+    >>> import numpy as np
+    >>> from ttlib.integrals import integrals
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> bool(np.isclose(vertical_spin_lambda(top, 100.0, +1), integrals(top, 0.0, 0.0, 0.0, 100.0)[1]))
+    True
     """
     pole = check_pole(pole)
     return -(top.alpha - pole) * top.I3 * np.asarray(omega3, dtype=float)
@@ -222,11 +364,47 @@ def vertical_spin_lambda(top: "TippeTop", omega3: ArrayLike, pole: int) -> NDArr
 def vertical_spin_lambda_threshold(top: "TippeTop", pole: int) -> float:
     r"""The |λ| [kg m²/s] at which the vertical spin at a pole changes stability.
 
-    :math:`\lambda_+ = \sqrt{mgR\alpha I_3(1-\alpha)^4/(\gamma-1+\alpha)}` (θ = 0,
-    stable below), :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}`
-    (θ = π, stable above).  ``inf`` where the denominator is not positive (no
-    change of stability: θ = 0 stable for every spin if γ ≤ 1 − α, θ = π
-    unstable for every spin if γ ≥ 1 + α).
+    .. math::
+
+       \lambda_+ = \sqrt{\frac{mgR\alpha I_3(1-\alpha)^4}{\gamma-1+\alpha}}\quad(\theta = 0,\ \text{stable below}),\qquad
+       \lambda_- = \sqrt{\frac{mgR\alpha I_3(1+\alpha)^4}{1+\alpha-\gamma}}\quad(\theta = \pi,\ \text{stable above}).
+
+    ``inf`` where the denominator is not positive (no change of stability:
+    θ = 0 stable for every spin if γ ≤ 1 − α, θ = π unstable for every spin if
+    γ ≥ 1 + α).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+
+    Returns
+    -------
+    float
+        :math:`\lambda_+` or :math:`\lambda_-` [kg m²/s], or ``inf``.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
+
+    See Also
+    --------
+    ttlib.stability.vertical_spin_threshold : The rolling top's threshold, a spin in rad/s.
+
+    Examples
+    --------
+    They are the ends of the tumbling branch (:func:`tumbling_states` at θ = 0 and π):
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lam_p, lam_m = vertical_spin_lambda_threshold(top, +1), vertical_spin_lambda_threshold(top, -1)
+    >>> f"{lam_p:.6g} {lam_m:.6g}"
+    '6.1389e-05 0.000172876'
+    >>> bool(np.allclose(tumbling_states(top, [0.0, np.pi])[2], [lam_p, lam_m]))
+    True
     """
     pole = check_pole(pole)
     den = top.gamma - 1.0 + top.alpha if pole == 1 else 1.0 + top.alpha - top.gamma
@@ -236,7 +414,27 @@ def vertical_spin_lambda_threshold(top: "TippeTop", pole: int) -> float:
 
 
 def inverted_spin_threshold(top: "TippeTop") -> float:
-    r"""Rutstam's threshold :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}` [kg m²/s] (θ = π stable above)."""
+    r"""Rutstam's threshold :math:`\lambda_-` [kg m²/s] above which the inverted spin (θ = π) is stable.
+
+    :math:`\lambda_- = \sqrt{mgR\alpha I_3(1+\alpha)^4/(1+\alpha-\gamma)}`, i.e.
+    :func:`vertical_spin_lambda_threshold` at ``pole=-1``.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+
+    Returns
+    -------
+    float
+        :math:`\lambda_-` [kg m²/s]; ``inf`` if γ ≥ 1 + α.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> inverted_spin_threshold(top) == vertical_spin_lambda_threshold(top, -1)
+    True
+    """
     return vertical_spin_lambda_threshold(top, -1)
 
 
@@ -246,9 +444,36 @@ def vertical_spin_state(top: "TippeTop", pole: int, lam: float, tilt: float) -> 
     θ = tilt (``pole=+1``) or π − tilt (``pole=-1``), :math:`\dot\theta = \dot\varphi = 0`,
     and ω3 chosen so that :math:`\lambda = -(\alpha-\cos\theta)I_3\omega_3` is the given value.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
+    lam : float
+        Jellett's integral λ [kg m²/s].
+    tilt : float
+        Distance of the axis from the pole [rad], ``0 < tilt < pi/2``.
+
     Returns
     -------
     ndarray, shape (6,)
+        :math:`(\theta, 0, 0, 0, 0, \omega_3)` [rad, rad/s].
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1, ``tilt`` is not in (0, π/2), or
+        :math:`\alpha = \cos\theta` at that tilt (λ does not fix ω3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.integrals import integrals
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> y = vertical_spin_state(top, -1, 3e-4, 0.01)
+    >>> bool(np.isclose(y[0], np.pi - 0.01)), bool(np.isclose(integrals(top, y[0], 0, 0, y[5])[1], 3e-4))
+    (True, True)
     """
     pole = check_pole(pole)
     tilt = float(tilt)
@@ -267,9 +492,9 @@ def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray
 
     .. math::
 
-       \dot\varphi = \sqrt{\frac{mgR\alpha}{I_3(\alpha+(\gamma-1)\cos\theta)}},\quad
-       \omega_3 = \dot\varphi(\cos\theta-\alpha),\quad
-       \lambda = \dot\varphi[I_1\sin^2\theta + I_3(\alpha-\cos\theta)^2],
+       \dot\varphi &= \sqrt{\frac{mgR\alpha}{I_3(\alpha+(\gamma-1)\cos\theta)}},\qquad
+       \omega_3 = \dot\varphi(\cos\theta-\alpha),\\
+       \lambda &= \dot\varphi\,[I_1\sin^2\theta + I_3(\alpha-\cos\theta)^2],
 
     with :math:`\dot\psi = -\alpha\dot\varphi`, :math:`\dot\theta = 0` (the branch
     φ̇ > 0, λ > 0; the mirror branch has all signs reversed).  These are the
@@ -277,12 +502,37 @@ def tumbling_states(top: "TippeTop", theta: ArrayLike) -> tuple[NDArray, NDArray
     (its domain θ ∈ [0, π] and error policy), λ from
     :func:`ttlib.integrals.integrals`.  Vectorised.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : array_like
+        Inclinations θ [rad], any shape, in [0, π].
+
     Returns
     -------
     phi_dot, omega3 : ndarray
-        [rad/s]; ``nan`` where :math:`\alpha + (\gamma-1)\cos\theta \le 0` (no such state).
+        [rad/s], the shape of ``theta``; ``nan`` where
+        :math:`\alpha + (\gamma-1)\cos\theta \le 0` (no such state).
     lam : ndarray
         [kg m²/s].
+
+    Raises
+    ------
+    ValueError
+        If a θ is not finite or lies outside [0, π].
+
+    Examples
+    --------
+    λ agrees with the closed form above:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> th = np.array([0.5, 2.0])
+    >>> phi_dot, omega3, lam = tumbling_states(top, th)
+    >>> closed = phi_dot * (top.I1 * np.sin(th) ** 2 + top.I3 * (top.alpha - np.cos(th)) ** 2)
+    >>> bool(np.allclose(lam, closed))
+    True
     """
     th = np.asarray(theta, dtype=float)
     phid, w3 = tumbling_rates(top, th)
@@ -309,6 +559,17 @@ def tumbling_eigenvalues(top: "TippeTop", theta: float, mu: float, rel_step: flo
     (λ is conserved; a Jordan pair with the angle).  The other five decide
     the stability.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : float
+        Inclination of the tumbling state [rad], ``0 < theta < pi``.
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+    rel_step : float, optional
+        Relative step of the central differences [-]; default 1e-7.
+
     Returns
     -------
     ndarray, shape (5,), complex
@@ -317,7 +578,19 @@ def tumbling_eigenvalues(top: "TippeTop", theta: float, mu: float, rel_step: flo
     Raises
     ------
     ValueError
-        For θ outside (0, π) or where no tumbling state exists.
+        If ``mu`` is not a finite non-negative number, θ is outside (0, π), or no
+        tumbling state exists at θ.
+
+    Examples
+    --------
+    On the default top λ(θ) increases along the branch, and the tumbling states
+    are asymptotically stable:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> ev = tumbling_eigenvalues(top, 2.0, 0.3)
+    >>> ev.shape, bool(np.all(ev.real < 0))
+    ((5,), True)
     """
     from .kinematics import euler_to_vector
     from .sliding import sliding_kernel
@@ -356,7 +629,33 @@ def tumbling_eigenvalues(top: "TippeTop", theta: float, mu: float, rel_step: flo
 
 
 def tumbling_growth_rate(top: "TippeTop", theta: ArrayLike, mu: float) -> NDArray:
-    r"""The largest real part [1/s] of :func:`tumbling_eigenvalues` (negative: asymptotically stable), vectorised over θ."""
+    """The largest real part [1/s] of :func:`tumbling_eigenvalues` (negative: asymptotically stable), vectorised over θ.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    theta : array_like
+        Inclinations [rad], any shape, each in (0, π).
+    mu : float
+        Friction coefficient [s/m], ``mu >= 0``.
+
+    Returns
+    -------
+    float or ndarray
+        [1/s], the shape of ``theta`` (a float for a scalar θ).
+
+    Raises
+    ------
+    ValueError
+        As :func:`tumbling_eigenvalues`, for any θ.
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> [bool(x < 0) for x in tumbling_growth_rate(top, [1.0, 2.0], 0.3)]
+    [True, True]
+    """
     th = np.asarray(theta, dtype=float)
     out = np.array([tumbling_eigenvalues(top, x, mu)[0].real for x in th.reshape(-1)]).reshape(th.shape)
     return out[()] if out.ndim == 0 else out
@@ -372,12 +671,37 @@ def tumbling_inclination(top: "TippeTop", lam: float) -> float:
     r"""The θ [rad] of the tumbling state with Jellett's integral |λ| (:func:`tumbling_states`).
 
     Requires :math:`1-\alpha<\gamma<1+\alpha` and :math:`\lambda_+ < |\lambda| < \lambda_-`,
-    and λ(θ) increasing on (0, π) (checked on a grid); solved with ``brentq``.
+    and λ(θ) increasing on (0, π) (checked on a grid of 2001 points); solved with
+    ``brentq`` to full precision.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    lam : float
+        Jellett's integral λ [kg m²/s] (its sign is irrelevant).
+
+    Returns
+    -------
+    float
+        θ [rad] in (0, π).
 
     Raises
     ------
     ValueError
         If γ is outside (1 − α, 1 + α), |λ| outside (λ+, λ−), or λ(θ) not monotonic.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> th = tumbling_inclination(top, 1e-4)
+    >>> f"{th:.6g}", bool(np.isclose(tumbling_states(top, th)[2], 1e-4, rtol=1e-12))
+    ('1.28777', True)
+    >>> tumbling_inclination(top, 1e-3)
+    Traceback (most recent call last):
+        ...
+    ValueError: |lam| = 0.001 is outside (6.1389e-05, 0.000172876): no tumbling state
     """
     _check_inverting(top)
     lam = abs(float(lam))
@@ -395,6 +719,31 @@ def asymptotic_inclination(top: "TippeTop", lam: ArrayLike) -> NDArray:
 
     0 if :math:`|\lambda| \le \lambda_+`, π if :math:`|\lambda| \ge \lambda_-`, else the
     tumbling inclination (:func:`tumbling_inclination`, one root search per value).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters, with :math:`1-\alpha<\gamma<1+\alpha`.
+    lam : array_like
+        Jellett's integral λ [kg m²/s], any shape.
+
+    Returns
+    -------
+    float or ndarray
+        θ [rad] in [0, π], the shape of ``lam`` (a float for a scalar λ).
+
+    Raises
+    ------
+    ValueError
+        If γ is outside (1 − α, 1 + α), a λ is not finite, or λ(θ) of the
+        tumbling branch is not increasing (:func:`tumbling_inclination`).
+
+    Examples
+    --------
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lam_p = vertical_spin_lambda_threshold(top, +1)
+    >>> [f"{x:.6g}" for x in asymptotic_inclination(top, [0.5 * lam_p, 1e-4, -1e-3])]
+    ['0', '1.28777', '3.14159']
     """
     _check_inverting(top)
     lam = np.abs(np.asarray(lam, dtype=float))
@@ -416,20 +765,40 @@ def perturbed_vertical_spins(top: "TippeTop", pole: int, lam: ArrayLike, tilt: f
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
     lam : array_like, shape (k,)
         Jellett's λ of each run [kg m²/s].
     tilt : float
-        Initial distance of the axis from the pole [rad].
-    t : array_like
-        Output times [s].
+        Initial distance of the axis from the pole [rad], ``0 < tilt < pi/2``.
+    t : array_like, shape (n,)
+        Output times [s], strictly increasing.
     mu : float
-        Friction coefficient [s/m].
+        Friction coefficient [s/m], ``mu >= 0``.
     **kwargs
         Passed to :func:`ttlib.sliding.simulate_sliding`.
 
     Returns
     -------
     list of SlidingTrajectory
+        One run per λ, in order.
+
+    Raises
+    ------
+    ValueError
+        As :func:`vertical_spin_state` and :func:`ttlib.sliding.simulate_sliding`.
+
+    Examples
+    --------
+    Below :math:`\lambda_+` the spin at θ = 0 is asymptotically stable, the tilt decays:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lam = 0.5 * vertical_spin_lambda_threshold(top, +1)
+    >>> (run,) = perturbed_vertical_spins(top, +1, [lam], 0.05, [0.0, 3.0], 0.3)
+    >>> bool(run.theta[-1] < 0.1 * run.theta[0])
+    True
     """
     from .sliding import simulate_sliding
     return [simulate_sliding(top, vertical_spin_state(top, pole, la, tilt), t, mu, **kwargs)
@@ -442,17 +811,39 @@ def final_inclinations(top: "TippeTop", omega3: ArrayLike, mu: float, t_end: flo
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     omega3 : array_like, shape (k,)
         Initial spins [rad/s].
     mu : float
-        Friction coefficient [s/m].
+        Friction coefficient [s/m], ``mu >= 0``.
     t_end : float
         Duration of each run [s]; a run that stops early (lift-off) reports ``nan``.
+    theta0 : float, optional
+        Initial inclination [rad]; default 0.1.
+    rtol, atol : float, optional
+        Solver tolerances of :func:`ttlib.sliding.simulate_sliding`; defaults 1e-9, 1e-12.
 
     Returns
     -------
     lam, theta_end : ndarray, shape (k,)
         [kg m²/s, rad].
+
+    Raises
+    ------
+    ValueError
+        As :func:`ttlib.sliding.simulate_sliding` (``mu``, the initial state,
+        ``t_end > 0``, the tolerances).
+
+    Examples
+    --------
+    λ is that of the initial state, :math:`-(\alpha-\cos\theta_0)I_3\omega_3`:
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> lam, theta_end = final_inclinations(top, [20.0], 0.3, 0.5)
+    >>> bool(np.isclose(lam[0], -(top.alpha - np.cos(0.1)) * top.I3 * 20.0)), theta_end.shape
+    (True, (1,))
     """
     from .sliding import simulate_sliding
     w = np.atleast_1d(np.asarray(omega3, dtype=float))
@@ -471,14 +862,25 @@ def sliding_conservation_identities() -> dict[str, sp.Expr]:
 
     With :math:`a = R(\alpha\hat 3 - \hat z)`, :math:`L = I_1\omega + (I_3-I_1)(\omega\cdot\hat 3)\hat 3`,
     a contact force F and the velocity v of the centre of mass (all components
-    free symbols): :math:`\frac{d}{dt}(L\cdot a) = (a\times F)\cdot a + L\cdot(R\alpha\,\omega\times\hat 3)`
-    and :math:`\dot E - F\cdot v_A` with :math:`v_A = v + \omega\times a`, expanded.
-    Both vanish: λ is conserved and :math:`\dot E = F\cdot v_A` for any force at the contact point.
+    free symbols):
+
+    .. math::
+
+       \frac{d}{dt}(L\cdot a) &= (a\times F)\cdot a + L\cdot(R\alpha\,\omega\times\hat 3),\\
+       &\dot E - F\cdot v_A \quad\text{with}\quad v_A = v + \omega\times a,
+
+    expanded.  Both vanish: λ is conserved and :math:`\dot E = F\cdot v_A` for any
+    force at the contact point.
 
     Returns
     -------
     dict
         ``"d(L.a)/dt"``, ``"dE/dt - F.v_A"`` -> sympy expression (0).
+
+    Examples
+    --------
+    >>> sliding_conservation_identities()
+    {'d(L.a)/dt': 0, 'dE/dt - F.v_A': 0}
     """
     w_ = sp.Matrix(sp.symbols("omega_1:4", real=True))
     n_ = sp.Matrix(sp.symbols("n_1:4", real=True))
@@ -500,7 +902,7 @@ def tumbling_symbolic() -> dict:
     the balance :math:`\dot\varphi\,\hat z\times L = a\times mg\hat z` (its one non-zero
     component) fixes :math:`\dot\varphi^2`; :math:`\lambda = -L\cdot a/R`.  The ends of
     the branch, :math:`\lambda^2` at θ → 0 and θ → π with :math:`I_1 = \gamma I_3`, are
-    :math:`\lambda_\pm^2` (:func:`vertical_spin_lambda_threshold`).
+    :math:`\lambda_\pm^2` (:func:`vertical_spin_lambda_threshold`).  The result is cached.
 
     Returns
     -------
@@ -531,16 +933,30 @@ def vertical_spin_crossings(pole: int) -> dict:
 
     Solves :math:`\det(i\varpi - M) = 0` (real and imaginary parts, M of
     :func:`symbolic_linearisation`) for :math:`\varpi \ne 0` and ω3, and returns
-    :math:`\lambda^2 = ((\alpha - \text{pole}) I_3\omega_3)^2` there, with the closed form
-    :math:`\text{pole}\cdot mgR\alpha I_3(1-\text{pole}\,\alpha)^4/(\gamma - 1 + \text{pole}\,\alpha)`
-    (:func:`vertical_spin_lambda_threshold` squared).
+    :math:`\lambda^2 = ((\alpha - \sigma) I_3\omega_3)^2` there, σ = ``pole``, with the closed form
+
+    .. math::
+
+       \lambda^2 = \frac{\sigma\,mgR\alpha I_3(1-\sigma\alpha)^4}{\gamma - 1 + \sigma\alpha}
+
+    (:func:`vertical_spin_lambda_threshold` squared).  The result is cached per pole.
+
+    Parameters
+    ----------
+    pole : {+1, -1}
+        +1 (θ = 0) or -1 (θ = π).
 
     Returns
     -------
     dict
-        ``"varpi"``: the crossing frequency of the first solution; ``"lam2"``: λ² at the
-        crossing (one value for all solutions); ``"closed"``: the closed form; ``"symbols"``:
-        those of :func:`symbolic_linearisation`.
+        ``"varpi"``: the crossing frequency of the first solution [1/s]; ``"lam2"``: λ² at the
+        crossing (one value for all solutions) [kg² m⁴/s²]; ``"closed"``: the closed form;
+        ``"symbols"``: those of :func:`symbolic_linearisation`.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or -1.
     """
     pole = check_pole(pole)
     _, M, sym = symbolic_linearisation(pole)
