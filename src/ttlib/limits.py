@@ -398,23 +398,77 @@ PEG_LENGTH = sp.Symbol("l", positive=True)
 
 
 def small_sphere_scaling() -> dict:
-    r"""The substitution :math:`R\to\varepsilon R`, :math:`g\to g/\varepsilon` of the small-sphere limit, in the symbols of :mod:`ttlib.symbolic`."""
+    r"""The substitution :math:`R\to\varepsilon R`, :math:`g\to g/\varepsilon` of the small-sphere limit.
+
+    In the symbols of :mod:`ttlib.symbolic`, with ε = :data:`EPSILON`; the
+    gravitational torque :math:`mgR\alpha` is kept as ε → 0.
+
+    Returns
+    -------
+    dict
+        ``{R: epsilon*R, g: g/epsilon}`` (sympy symbols to expressions), for
+        ``expr.subs(..., simultaneous=True)``.
+
+    Examples
+    --------
+    >>> from ttlib import symbolic as Sy
+    >>> s = small_sphere_scaling()
+    >>> s[Sy.R], s[Sy.g]
+    (R*epsilon, g/epsilon)
+    >>> (Sy.m * Sy.g * Sy.R).subs(s, simultaneous=True)
+    R*g*m
+    """
     return {Sy.R: EPSILON * Sy.R, Sy.g: Sy.g / EPSILON}
 
 
 def peg_scaling() -> dict:
-    r"""The substitution :math:`R\to\varepsilon R`, :math:`\alpha\to l/(\varepsilon R)` of the peg limit (l = αR kept)."""
+    r"""The substitution :math:`R\to\varepsilon R`, :math:`\alpha\to l/(\varepsilon R)` of the peg limit (l = αR kept).
+
+    In the symbols of :mod:`ttlib.symbolic`, with ε = :data:`EPSILON` and
+    l = :data:`PEG_LENGTH`: the sphere shrinks to a point at distance l below
+    the centre of mass.
+
+    Returns
+    -------
+    dict
+        ``{R: epsilon*R, alpha: l/(epsilon*R)}`` (sympy symbols to expressions), for
+        ``expr.subs(..., simultaneous=True)``.
+
+    Examples
+    --------
+    >>> from ttlib import symbolic as Sy
+    >>> (Sy.alpha * Sy.R).subs(peg_scaling(), simultaneous=True)
+    l
+    """
     return {Sy.R: EPSILON * Sy.R, Sy.alpha: PEG_LENGTH / (EPSILON * Sy.R)}
 
 
 def lagrange_accelerations() -> dict:
     r"""The Lagrange top's Euler–Lagrange equations solved for the accelerations, in sympy.
 
-    With :math:`Mgl = -\alpha mgR` (the counterpart of :func:`lagrange_counterpart`):
-    :math:`\ddot\theta = (I_1\dot\varphi^2 sc - I_3\omega_3\dot\varphi s + Mgl\,s)/I_1`,
-    :math:`\ddot\varphi = (I_3\omega_3\dot\theta - 2I_1\dot\varphi\dot\theta c)/(I_1 s)`,
-    :math:`\dot\omega_3 = 0`, in the symbols ``(theta, theta_dot, phi_dot, omega3)`` of
-    :func:`ttlib.symbolic.euler_accelerations` (key ``"symbols"``).
+    With :math:`Mgl = -\alpha mgR` (the counterpart of :func:`lagrange_counterpart`),
+    :math:`s = \sin\theta`, :math:`c = \cos\theta`:
+
+    .. math::
+
+       \ddot\theta &= (I_1\dot\varphi^2 sc - I_3\omega_3\dot\varphi s + Mgl\,s)/I_1,\\
+       \ddot\varphi &= (I_3\omega_3\dot\theta - 2I_1\dot\varphi\dot\theta c)/(I_1 s),\qquad
+       \dot\omega_3 = 0,
+
+    in the symbols ``(theta, theta_dot, phi_dot, omega3)`` of
+    :func:`ttlib.symbolic.euler_accelerations`.
+
+    Returns
+    -------
+    dict
+        ``"theta_ddot"`` [rad/s²], ``"phi_ddot"`` [rad/s²], ``"omega3_dot"`` [rad/s²]
+        -> sympy expression in those symbols and the parameters of
+        :mod:`ttlib.symbolic`; ``"symbols"`` -> ``(theta, theta_dot, phi_dot, omega3)``.
+
+    Examples
+    --------
+    >>> lagrange_accelerations()["omega3_dot"]
+    0
     """
     th, thd, phd, w3 = Sy.euler_accelerations()["symbols"]
     s, c = sp.sin(th), sp.cos(th)
@@ -485,7 +539,18 @@ def peg_energy_residual() -> sp.Expr:
 
     The Lagrange top has :math:`I_1 + ml^2`, :math:`I_3`, :math:`Mgl = -mgl`
     (:func:`peg_counterpart`):
-    :math:`E_{LT} = \tfrac12(I_1+ml^2)(\dot\theta^2 + \dot\varphi^2\sin^2\theta) + \tfrac12 I_3\omega_3^2 - mgl\cos\theta`.
+
+    .. math::
+
+       E_{LT} = \tfrac12(I_1+ml^2)(\dot\theta^2 + \dot\varphi^2\sin^2\theta)
+                + \tfrac12 I_3\omega_3^2 - mgl\cos\theta.
+
+    The result is cached.
+
+    Returns
+    -------
+    sympy.Expr
+        The residual [J]; 0.
     """
     E_ = Sy.integral_expressions()["E"]
     l = PEG_LENGTH

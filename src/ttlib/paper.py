@@ -74,7 +74,17 @@ class Display:
 
 @dataclass(frozen=True)
 class Proposition:
-    """A proposition of the paper: its number, section and opening words."""
+    """A proposition of the paper: its number, section and opening words.
+
+    Attributes
+    ----------
+    number : int
+        The number as printed, 1, 2, ... through the paper.
+    section : int
+        The number of the section it is in.
+    text : str
+        Its opening words (LaTeX, whitespace collapsed).
+    """
 
     number: int
     section: int
@@ -217,7 +227,7 @@ def _scan(text: str, within_section: bool):
 
 
 def displays(path: Path | str | None = None, *, within_section: bool = False) -> list[Display]:
-    r"""Every numbered display of the paper, in order, with its printed number.
+    """Every numbered display of the paper, in order, with its printed number.
 
     Parameters
     ----------
@@ -235,7 +245,8 @@ def displays(path: Path | str | None = None, *, within_section: bool = False) ->
     Raises
     ------
     ValueError
-        If the source does not exist, or an environment is never closed.
+        If the source does not exist, an environment is never closed, a label
+        sits on an unnumbered line, or a subequations block has more than 26 lines.
 
     Examples
     --------
@@ -248,6 +259,22 @@ def displays(path: Path | str | None = None, *, within_section: bool = False) ->
 def propositions(path: Path | str | None = None) -> list[Proposition]:
     """The paper's propositions, numbered 1, 2, ... through the paper.
 
+    Parameters
+    ----------
+    path : path, optional
+        The LaTeX source; default :data:`PAPER_TEX`.
+
+    Returns
+    -------
+    list of Proposition
+        In the order of the paper.
+
+    Raises
+    ------
+    ValueError
+        If the source does not exist, an environment is never closed, a label
+        sits on an unnumbered line, or a subequations block has more than 26 lines.
+
     Examples
     --------
     >>> [(p.number, p.section) for p in propositions()]
@@ -258,6 +285,26 @@ def propositions(path: Path | str | None = None) -> list[Proposition]:
 
 def equation_numbers(path: Path | str | None = None, *, within_section: bool = False) -> dict[str, str]:
     r"""``{label: printed number}`` for every ``\label`` of a numbered display.
+
+    Parameters
+    ----------
+    path : path, optional
+        The LaTeX source; default :data:`PAPER_TEX`.
+    within_section : bool
+        Number ``(n)`` through the paper, as the published paper prints
+        (default), or ``(section.n)``.
+
+    Returns
+    -------
+    dict of str to str
+        The printed number of each label, without parentheses (``"1a"``).
+
+    Raises
+    ------
+    ValueError
+        If the source does not exist, an environment is never closed, a label
+        sits on an unnumbered line or is defined twice, or a subequations block
+        has more than 26 lines.
 
     Examples
     --------
@@ -276,6 +323,22 @@ def equation_numbers(path: Path | str | None = None, *, within_section: bool = F
 
 def sections(path: Path | str | None = None) -> dict[int, str]:
     r"""``{number: title}`` of the paper's numbered sections.
+
+    Parameters
+    ----------
+    path : path, optional
+        The LaTeX source; default :data:`PAPER_TEX`.
+
+    Returns
+    -------
+    dict of int to str
+        The title of each numbered section (``\section*`` is skipped), LaTeX
+        line breaks replaced by spaces.
+
+    Raises
+    ------
+    ValueError
+        If the source does not exist.
 
     Examples
     --------

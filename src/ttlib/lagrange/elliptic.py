@@ -307,6 +307,8 @@ def exact_motion(top: "LagrangeTop", y0: ArrayLike, t: ArrayLike) -> LagrangeTra
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     y0 : array_like, shape (6,)
         Initial Euler state, :math:`0\le\theta_0\le\pi`.
     t : array_like, shape (N,)

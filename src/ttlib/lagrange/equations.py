@@ -31,6 +31,8 @@ def euler_rhs(top: "LagrangeTop", t: float, y: ArrayLike) -> NDArray:
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     t : float
         Time [s] (unused: the system is autonomous).
     y : array_like, shape (6,) or (6, k)
@@ -69,6 +71,8 @@ def vector_rhs(top: "LagrangeTop", t: float, y: ArrayLike) -> NDArray:
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     t : float
         Time [s] (unused).
     y : array_like, shape (6,) or (6, k)
@@ -115,6 +119,8 @@ def simulate(top: "LagrangeTop", y0: ArrayLike, t_eval: ArrayLike, *, rtol: floa
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     y0 : array_like, shape (6,)
         Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
         at ``t_eval[0]`` [rad, rad/s]; may lie at a pole.

@@ -72,6 +72,8 @@ def integrals(top: "LagrangeTop", theta: ArrayLike, theta_dot: ArrayLike, phi_do
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     theta, theta_dot, phi_dot, omega3 : array_like
         [rad, rad/s, rad/s, rad/s], broadcast together.
 
@@ -100,6 +102,8 @@ def vector_integrals(top: "LagrangeTop", y: ArrayLike) -> tuple[NDArray, NDArray
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     y : array_like, shape (6,) or (6, k)
         ``(omega, e3)`` in the inertial frame; regular at the poles.
 
@@ -132,6 +136,8 @@ def effective_potential(top: "LagrangeTop", theta: ArrayLike, L3: ArrayLike, Lz:
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     theta : array_like
         [rad].
     L3, Lz : array_like
@@ -195,6 +201,8 @@ def cubic(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[NDArray, 
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     L3, Lz : float
         [kg m²/s].
     E : float

@@ -40,6 +40,8 @@ def nutation_kind(top: "LagrangeTop", L3: float, Lz: float, E: float, *,
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     L3, Lz : float
         [kg m²/s].
     E : float
@@ -242,6 +244,24 @@ def spherical_pendulum(top: "LagrangeTop", theta0: float, theta_dot0: float, phi
         Initial rates [rad/s].
     phi0 : float
         Initial azimuth [rad].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        The Euler state ``(theta0, phi0, 0, theta_dot0, phi_dot0, 0)`` [rad, rad/s].
+
+    Raises
+    ------
+    ValueError
+        If ``theta0`` is not a finite real number in [0, π], or a rate or
+        ``phi0`` is not a finite real number.
+
+    Examples
+    --------
+    >>> from ttlib.lagrange import LagrangeTop
+    >>> top = LagrangeTop(I1=0.01, I3=0.005, Mgl=0.98)
+    >>> top.spherical_pendulum(1.0, 0.0, 2.0).tolist()
+    [1.0, 0.0, 0.0, 0.0, 2.0, 0.0]
     """
     theta0 = check_angle("theta0", theta0, False)
     return np.array([theta0, check_real("phi0", phi0), 0.0,
