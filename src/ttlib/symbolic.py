@@ -440,13 +440,31 @@ def jellett_coordinate_form() -> sp.Expr:
 
     It equals :math:`-L\cdot a/R` of :func:`frame_vectors` (the paper's
     :math:`\lambda = -L\cdot a` has an extra factor R).
+
+    Returns
+    -------
+    sympy.Expr
+        λ [kg m²/s] in the functions of ``t`` of :func:`integral_expressions`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> sp.simplify(jellett_coordinate_form() - integral_expressions()["lambda"])
+    0
     """
     s, c = sp.sin(theta), sp.cos(theta)
     return I1 * _d(phi) * s**2 - (alpha - c) * I3 * omega3
 
 
 def paper_integrals() -> dict[str, sp.Expr]:
-    r"""The paper's E and D in Euler angles, as printed, in the functions of ``t`` of :func:`integral_expressions`."""
+    """The paper's E and D in Euler angles, as printed, in the functions of ``t`` of :func:`integral_expressions`.
+
+    Returns
+    -------
+    dict
+        ``"E"`` [J] and ``"D"`` [kg m²/s] -> sympy expression, transcribed from the
+        paper (the errata compare them with :func:`integral_expressions`).
+    """
     s, c = sp.sin(theta), sp.cos(theta)
     thd, phd, w3 = _d(theta), _d(phi), omega3
     A = alpha - c
@@ -470,8 +488,13 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
        V|_{\lambda=0} &= \frac{D^2}{2I_3d}\Bigl[\beta(1-z^2) + 1
            + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
            + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
-       V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\qquad
-       g = \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
+       V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\\
+       g &= \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
+
+    Returns
+    -------
+    dict
+        ``"V_lambda0"``, ``"V_D0"`` [J] and ``"g"`` [kg m²] -> sympy expression.
     """
     sep = separation()
     z, Dz, lz, _ = sep["symbols"]
@@ -487,23 +510,59 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
 
 
 def V_lambda0_curvature() -> sp.Expr:
-    r""":math:`\partial_z^2 V(z, D, 0)`, factored (V of :func:`separation`; the appendix's list c, convexity)."""
+    r""":math:`\partial_z^2 V(z, D, 0)`, factored (V of :func:`separation`; the appendix's list c, convexity).
+
+    Returns
+    -------
+    sympy.Expr
+        In the symbols ``z, D`` of :func:`separation` and the parameters [J]; its
+        sign decides the convexity of V at λ = 0.
+    """
     z, _, lam, _ = separation()["symbols"]
     V0 = separation()["V"].subs(lam, 0)
     return sp.factor(sp.simplify(sp.diff(V0, z, 2)))
 
 
 def convexity_cubic_at_alpha() -> sp.Expr:
-    r"""The cubic :math:`p(z) = z^3 - \tfrac32\frac{1+\alpha^2}{\alpha}z^2 + 3z - \frac{1+\alpha^2}{2\alpha}` of the
-    paper's convexity argument at its local maximum z = α, factored: :math:`-(\alpha^2-1)^2/(2\alpha)`."""
+    r"""The cubic of the paper's convexity argument at its local maximum z = α, factored.
+
+    .. math::
+
+       p(z) = z^3 - \tfrac32\frac{1+\alpha^2}{\alpha}z^2 + 3z - \frac{1+\alpha^2}{2\alpha},
+       \qquad p(\alpha) = -\frac{(\alpha^2-1)^2}{2\alpha}.
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`p(\alpha)` in a positive symbol ``alpha`` [-]; negative for α ≠ 1.
+
+    Examples
+    --------
+    >>> convexity_cubic_at_alpha()
+    -(alpha - 1)**2*(alpha + 1)**2/(2*alpha)
+    """
     a, z = sp.symbols("alpha z", positive=True)
     p = z**3 - sp.Rational(3, 2) * (1 + a**2) / a * z**2 + 3 * z - (1 + a**2) / (2 * a)
     return sp.factor(p.subs(z, a))
 
 
 def h_prime_numerator() -> sp.Expr:
-    r""":math:`h'(z)\,d^{3/2}` for :math:`h = (\alpha - z)/\sqrt d`, :math:`d = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`,
-    factored: :math:`\gamma(\alpha\beta z - \beta - 1)`, in plain positive symbols alpha, beta, gamma, z."""
+    r""":math:`h'(z)\,d^{3/2}` for :math:`h = (\alpha - z)/\sqrt d`, :math:`d = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`, factored.
+
+    The result, :math:`\gamma(\alpha\beta z - \beta - 1)`, is negative on
+    [−1, 1] for α < 1, so h is strictly decreasing (the paper prints h' without
+    the minus sign).
+
+    Returns
+    -------
+    sympy.Expr
+        In plain positive symbols ``alpha, beta, gamma, z`` [-].
+
+    Examples
+    --------
+    >>> h_prime_numerator()
+    gamma*(alpha*beta*z - beta - 1)
+    """
     a, b, c, z = sp.symbols("alpha beta gamma z", positive=True)
     d = c + b * (a - z)**2 + b * c * (1 - z**2)
     return sp.factor(sp.simplify(sp.diff((a - z) / sp.sqrt(d), z) * d**sp.Rational(3, 2)))
