@@ -39,6 +39,8 @@ def pole_curvature(top: "TippeTop", pole: int, lam: ArrayLike) -> NDArray:
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     pole : {+1, -1}
         +1 for θ = 0, −1 for θ = π.
     lam : array_like
@@ -287,7 +289,19 @@ def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
 # ----------------------------------------------------------------------------- the special curves
 @dataclass(frozen=True)
 class Curve:
-    """A curve of the atlas: points (D, λ, E) with the precession latitude θ (arrays of one length)."""
+    """A curve of the atlas: points (D, λ, E) with the precession latitude θ (arrays of one length).
+
+    Attributes
+    ----------
+    name : str
+        The key of :func:`special_curves`, e.g. ``"theta = 0"``.
+    D, lam : ndarray, shape (n,)
+        Routh's and Jellett's integrals [kg m²/s].
+    E : ndarray, shape (n,)
+        Energy [J].
+    theta : ndarray, shape (n,)
+        Latitude θ of the precession (or vertical rotation) [rad].
+    """
 
     name: str
     D: NDArray
@@ -313,10 +327,22 @@ def special_curves(top: "TippeTop", D_max: float, lam_max: float, n: int = 201) 
 
     Parameters
     ----------
+    top : TippeTop
+        The top's parameters.
     D_max, lam_max : float
         Half-widths of the (D, λ) window [kg m²/s], positive.
     n : int
         Number of samples along each line (≥ 3).
+
+    Returns
+    -------
+    dict of str to Curve
+        The curves above, by name.
+
+    Raises
+    ------
+    ValueError
+        If ``D_max`` or ``lam_max`` is not positive and finite, or ``n < 3``.
     """
     if not (np.isfinite(D_max) and D_max > 0):
         raise ValueError(f"D_max must be positive and finite, got {D_max!r}")

@@ -61,7 +61,19 @@ class Evidence:
     detail: str
 
     def summary(self) -> str:
-        """A one-line, deterministic report (residuals as threshold booleans)."""
+        """A one-line, deterministic report (residuals as threshold booleans).
+
+        Returns
+        -------
+        str
+            E.g. ``"printed agrees: True (residual 0 (exact)); 6 cases"``; a
+            residual at most :data:`TOL` reads ``below 1e-40``.
+
+        Examples
+        --------
+        >>> Evidence(False, True, 0.5, 0.0, 6, "").summary()
+        'printed agrees: False (residual 0.5); corrected agrees: True (residual 0 (exact)); 6 cases'
+        """
         def r(x):
             if x is None:
                 return "n/a"
@@ -208,6 +220,15 @@ class Ctx:
     components), ``F`` (the contact force Newton's law requires,
     :math:`m\dot v_{CM} + mg\hat z`), ``E`` (Kane's energy), ``d`` (the
     paper's d(z), here only as reference data for formulas that need it).
+
+    Parameters
+    ----------
+    params : dict
+        Exact (rational) parameter values ``m, R, alpha, I1, I3, g`` [SI], keyed
+        by name as the parameters of :mod:`ttlib.kane`.
+    state : sequence of sympy.Expr, length 6
+        The exact Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
     """
 
     def __init__(self, params: dict, state: Sequence[sp.Expr]):
