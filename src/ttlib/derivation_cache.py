@@ -84,8 +84,9 @@ def encode(value: Any) -> Any:
 
     Parameters
     ----------
-    value : sympy object, or tuple, list or str-keyed dict of them (nested)
-        What to store.
+    value : object
+        What to store: a sympy object, or a tuple, list or str-keyed dict
+        of such values (nested).
 
     Returns
     -------

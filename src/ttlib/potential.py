@@ -49,7 +49,7 @@ __all__ = [
 ]
 
 
-#: relative tolerance for "N(±1) = 0": the ratio D/λ is on a vertical-rotation line
+#: relative tolerance for "N(±1) = 0" (the ratio D/λ is on a vertical-rotation line)
 RATIO_TOL = 1e-12
 
 

@@ -37,13 +37,20 @@ __all__ = [
     "V_lambda0_curvature", "convexity_cubic_at_alpha", "h_prime_numerator",
 ]
 
+#: the time t [s] (a real sympy symbol)
 t = sp.Symbol("t", real=True)
+#: the parameters m [kg], R [m], I1, I3 [kg m²] and g [m/s²] of :class:`~ttlib.top.TippeTop` (positive sympy symbols)
 m, R, I1, I3, g = sp.symbols("m R I_1 I_3 g", positive=True)
+#: the offset α of the centre of mass in units of R [-] (a positive sympy symbol)
 alpha = sp.Symbol("alpha", positive=True)
 
+#: the Euler angle θ(t) [rad], the inclination of the symmetry axis (a sympy function of :data:`t`)
 theta = sp.Function("theta", real=True)(t)
+#: the Euler angle φ(t) [rad], the azimuth of the symmetry axis (a sympy function of :data:`t`)
 phi = sp.Function("varphi", real=True)(t)
+#: the Euler angle ψ(t) [rad], the rotation about the symmetry axis (a sympy function of :data:`t`)
 psi = sp.Function("psi", real=True)(t)
+#: the spin ω3(t) = ψ̇ + φ̇ cos θ [rad/s] (a sympy function of :data:`t`)
 omega3 = sp.Function("omega_3", real=True)(t)
 
 

@@ -5,7 +5,7 @@ of mass lies on the symmetry axis at distance :math:`\alpha R` from the
 geometric centre; :math:`I_1 = I_2` and :math:`I_3` are its principal moments
 of inertia about the centre of mass.  All quantities are in SI units.
 
-This module is the ground floor of :mod:`ttlib` and imports nothing of it.
+This module is the ground floor of ``ttlib`` and imports nothing of it.
 The physics lives in the modules named after what they hold, as functions
 that take the top as their first argument, e.g.
 ``separation.V(top, z, D, lam)`` or ``simulation.simulate(top, y0, t)``.

@@ -23,6 +23,7 @@ __all__ = [
 ]
 
 
+#: the kinds of motion that :func:`classify` tells apart (its ``kind`` attribute)
 KINDS = ("vertical rotation", "precession", "waves", "cusps", "loops", "planar", "through a pole")
 
 #: Gauss–Legendre order of :func:`net_precession` (converged to ~1e-12 relative; more nodes only

@@ -67,7 +67,7 @@ class Evidence:
         -------
         str
             E.g. ``"printed agrees: True (residual 0 (exact)); 6 cases"``; a
-            residual at most :data:`TOL` reads ``below 1e-40``.
+            residual at most ``TOL`` = 1e-40 reads ``below 1e-40``.
 
         Examples
         --------

@@ -103,6 +103,7 @@ from .numeric_claims import (  # noqa: F401 - the checks of the records
 __all__ = ["Erratum", "VERDICTS", "ERRATA", "by_id", "check_all", "errata_only",
            "PAPER_TEX", "PAPER_EQUATION_LABELS", "paper_equation_labels"]
 
+#: the verdicts of a record (a formula is "correct" or "wrong", a claim "holds" or "fails")
 VERDICTS = ("correct", "wrong", "claim holds", "claim fails")
 
 #: the paper's LaTeX source, kept unchanged in the repository's ``paper/`` folder
@@ -200,6 +201,7 @@ S3 = "3 Coordinate form of the rolling TT equations. Integrals of motion"
 S4 = "4 Separation equations for rTT"
 S5 = "5 Final remarks"
 
+#: one :class:`Erratum` per displayed formula or computable claim of the paper (the errata list)
 ERRATA: tuple[Erratum, ...] = (
     Erratum("intro-jellett", S1, "inline", "paragraph 5", "Jellett's integral in vector form",
             r"\lambda = -\boldsymbol L\cdot\boldsymbol a",

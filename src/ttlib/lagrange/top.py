@@ -22,7 +22,7 @@ class LagrangeTop:
 
     The parameter record, with the functions of the modules of :mod:`ttlib.lagrange`
     as its methods: ``top.integrals(...)`` is
-    :func:`ttlib.lagrange.integrals.integrals` ``(top, ...)``, and so on.
+    ``ttlib.lagrange.integrals.integrals(top, ...)``, and so on.
 
     Parameters
     ----------
