@@ -6,6 +6,7 @@ Loaded through ``sphinx.local_extensions`` in _config.yml.  It
   this book: numpy, scipy, sympy, matplotlib and plotly types (the build has no
   network, so no intersphinx inventories), numpydoc's ``shape (N, 6)`` and prose
   in type fields, and private helpers named in docstrings (not documented);
+* wraps long docstring example lines (``static/ttbook_api.css``) instead of a sideways scroll;
 * escapes a bare ``|x|`` in docstrings (an absolute value written in plain text),
   which reStructuredText would read as an undefined substitution;
 * documents each name once: a package (``ttlib.atlas``, ``ttlib.separation``, ...)
@@ -21,6 +22,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 import re
+from pathlib import Path
 
 NITPICK_IGNORE_REGEX = [
     # other libraries' types (no intersphinx without network)
@@ -122,10 +124,12 @@ def _process_docstring(app, what, name, obj, options, lines):
 def _config_inited(app, config):
     config.nitpick_ignore_regex = list(config.nitpick_ignore_regex or []) + NITPICK_IGNORE_REGEX
     config.nitpick_ignore = list(config.nitpick_ignore or []) + KNOWN_UNDOCUMENTED
+    config.html_static_path = list(config.html_static_path or []) + [str(Path(__file__).parent / "static")]
 
 
 def setup(app):
     app.connect("config-inited", _config_inited)
+    app.add_css_file("ttbook_api.css")
     app.connect("builder-inited", _package_constant_comments)
     app.connect("missing-reference", _missing_reference)
     app.connect("autodoc-process-docstring", _process_docstring)

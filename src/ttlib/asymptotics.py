@@ -366,8 +366,8 @@ def vertical_spin_lambda_threshold(top: "TippeTop", pole: int) -> float:
 
     .. math::
 
-       \lambda_+ = \sqrt{\frac{mgR\alpha I_3(1-\alpha)^4}{\gamma-1+\alpha}}\quad(\theta = 0,\ \text{stable below}),\qquad
-       \lambda_- = \sqrt{\frac{mgR\alpha I_3(1+\alpha)^4}{1+\alpha-\gamma}}\quad(\theta = \pi,\ \text{stable above}).
+       \lambda_+ &= \sqrt{\frac{mgR\alpha I_3(1-\alpha)^4}{\gamma-1+\alpha}}\quad(\theta = 0,\ \text{stable below}),\\
+       \lambda_- &= \sqrt{\frac{mgR\alpha I_3(1+\alpha)^4}{1+\alpha-\gamma}}\quad(\theta = \pi,\ \text{stable above}).
 
     ``inf`` where the denominator is not positive (no change of stability:
     θ = 0 stable for every spin if γ ≤ 1 − α, θ = π unstable for every spin if

@@ -223,12 +223,11 @@ def euler_rhs(top: "TippeTop", t: float, y: ArrayLike) -> NDArray:
 
     .. math::
 
-       \ddot\theta &= \frac{s\,[\dot\varphi^2(I_1c - mR^2A(1-\alpha c))
-           + \omega_3\dot\varphi(mR^2(\alpha c-1) - I_3) - mR^2\alpha\dot\theta^2 - m g R\alpha]}
-           {I_1 + mR^2(A^2 + s^2)},\\
+       \ddot\theta &= \frac{s}{I_1 + mR^2(A^2 + s^2)}\,\bigl[\dot\varphi^2(I_1c - mR^2A(1-\alpha c))\\
+           &\qquad + \omega_3\dot\varphi(mR^2(\alpha c-1) - I_3) - mR^2\alpha\dot\theta^2 - m g R\alpha\bigr],\\
        \ddot\varphi &= \frac{\omega_3\dot\theta}{s}\,\frac{I_3^2 + mR^2I_3(1-\alpha c)}{\Delta}
-           - \frac{2\dot\varphi\dot\theta c}{s},\qquad
-       \dot\omega_3 = -\omega_3\dot\theta s\,\frac{mR^2(I_3A + I_1c)}{\Delta},
+           - \frac{2\dot\varphi\dot\theta c}{s},\\
+       \dot\omega_3 &= -\omega_3\dot\theta s\,\frac{mR^2(I_3A + I_1c)}{\Delta},
 
     and :math:`\dot\psi = \omega_3 - \dot\varphi c`.
 

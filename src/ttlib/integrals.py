@@ -5,8 +5,8 @@ With :math:`z=\cos\theta`, :math:`\beta = mR^2/I_3`, :math:`\gamma = I_1/I_3`:
 .. math::
 
    d(z) &= \gamma + \beta(\alpha - z)^2 + \beta\gamma(1 - z^2) \quad(>0),\\
-   D &= I_3\,\omega_3\sqrt{d(\cos\theta)}
-      = (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2 + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2},\\
+   D &= I_3\,\omega_3\sqrt{d(\cos\theta)}\\
+     &= (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2 + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2},\\
    \lambda &= I_1\dot\varphi\sin^2\theta - (\alpha-\cos\theta)I_3\omega_3 = -\frac{L\cdot a}{R},\\
    E &= \tfrac12 m v_{CM}^2 + \tfrac12\omega\cdot L + m g R(1-\alpha\cos\theta),
       \qquad v_{CM} = -\omega\times a.
@@ -139,10 +139,10 @@ def vector_integrals(top: "TippeTop", y: ArrayLike,
 
     .. math::
 
-       D = (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2
-           + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2},\qquad
-       \lambda = -\frac{L\cdot a}{R},\\
-       E = \tfrac12 m |v_{CM}|^2 + \tfrac12\omega\cdot L + mgR(1-\alpha\,\hat z\cdot\hat 3),
+       D &= (\omega\cdot\hat 3)\,[I_1I_3 + mR^2I_3(\alpha-\hat z\cdot\hat 3)^2
+           + mR^2I_1(1-(\hat z\cdot\hat 3)^2)]^{1/2},\\
+       \lambda &= -\frac{L\cdot a}{R},\\
+       E &= \tfrac12 m |v_{CM}|^2 + \tfrac12\omega\cdot L + mgR(1-\alpha\,\hat z\cdot\hat 3),
 
     with :math:`L = I_1\omega + (I_3-I_1)(\omega\cdot\hat 3)\hat 3` and
     :math:`a = R(\alpha\hat 3 - \hat z)`.  Regular at the poles.

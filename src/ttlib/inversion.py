@@ -20,9 +20,9 @@ and minima, :func:`wobble_cycles`) with
 
   .. math::
 
-     E_f = \tfrac12(I_1 + mR^2\alpha^2\sin^2\theta)\dot\theta^2
-         + \frac{(L_z - L_3\cos\theta)^2}{2I_1\sin^2\theta} + \frac{L_3^2}{2I_3}
-         + mgR(1-\alpha\cos\theta).
+     E_f &= \tfrac12(I_1 + mR^2\alpha^2\sin^2\theta)\dot\theta^2
+         + \frac{(L_z - L_3\cos\theta)^2}{2I_1\sin^2\theta}\\
+         &\quad + \frac{L_3^2}{2I_3} + mgR(1-\alpha\cos\theta).
 
 The viscous friction relaxes the sliding velocity at the rate
 :math:`\mu g` [1/s]; when that is slow compared with the nutation frequency,

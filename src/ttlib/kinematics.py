@@ -5,9 +5,9 @@ Euler angles are z–y–z: the body orientation is
 
 .. math::
 
-   \hat 3 = (\sin\theta\cos\varphi,\ \sin\theta\sin\varphi,\ \cos\theta),\quad
-   \hat 1 = \partial_\theta \hat 3 = (\cos\theta\cos\varphi,\ \cos\theta\sin\varphi,\ -\sin\theta),\quad
-   \hat 2 = \hat 3\times\hat 1 = (-\sin\varphi,\ \cos\varphi,\ 0),
+   \hat 3 &= (\sin\theta\cos\varphi,\ \sin\theta\sin\varphi,\ \cos\theta),\\
+   \hat 1 &= \partial_\theta \hat 3 = (\cos\theta\cos\varphi,\ \cos\theta\sin\varphi,\ -\sin\theta),\\
+   \hat 2 &= \hat 3\times\hat 1 = (-\sin\varphi,\ \cos\varphi,\ 0),
 
 which is the paper's moving frame: :math:`\hat 2` is horizontal,
 :math:`\hat z = -\sin\theta\,\hat 1 + \cos\theta\,\hat 3` and
@@ -192,9 +192,9 @@ def moving_frame(theta: ArrayLike, phi: ArrayLike) -> tuple[NDArray, NDArray, ND
 
     .. math::
 
-       \hat 1 = (\cos\theta\cos\varphi, \cos\theta\sin\varphi, -\sin\theta),\quad
-       \hat 2 = (-\sin\varphi, \cos\varphi, 0),\quad
-       \hat 3 = (\sin\theta\cos\varphi, \sin\theta\sin\varphi, \cos\theta).
+       \hat 1 &= (\cos\theta\cos\varphi, \cos\theta\sin\varphi, -\sin\theta),\\
+       \hat 2 &= (-\sin\varphi, \cos\varphi, 0),\\
+       \hat 3 &= (\sin\theta\cos\varphi, \sin\theta\sin\varphi, \cos\theta).
 
     Regular everywhere (at the poles :math:`\hat 1, \hat 2` depend on φ).
 

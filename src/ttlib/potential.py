@@ -12,10 +12,10 @@ and the energy becomes
 
 .. math::
 
-   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]
-         = \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
-   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}
-      + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
+   g(z) &= \tfrac12\bigl[I_1 + mR^2\bigl((\alpha - z)^2 + 1 - z^2\bigr)\bigr]\\
+        &= \tfrac12 I_3\bigl[\beta\bigl((\alpha-z)^2 + 1 - z^2\bigr) + \gamma\bigr],\\
+   V(z, D, \lambda) &= mgR(1-\alpha z) + \tfrac12\Bigl[\frac{(mR^2(\alpha-z)^2 + I_1)\,N^2}{I_1^2(1-z^2)}\\
+      &\qquad + \frac{2mR^2(\alpha - z)\,\omega_3 N}{I_1} + \bigl(mR^2(1-z^2) + I_3\bigr)\omega_3^2\Bigr].
 
 These are derived in :func:`ttlib.symbolic.separation` and checked against it
 in the tests.  At the poles :math:`z = \pm 1` the first bracket term is

@@ -13,8 +13,8 @@ components :math:`(\omega_x, \omega_y, \hat 3_x, \hat 3_y)` gives (derived in
 
 .. math::
 
-   K = I_1 + mR^2(\alpha - \sigma)^2,\quad J = I_3 + mR^2(1 - \sigma\alpha),\quad
-   p = \frac{J^2\omega_3^2 + 2\sigma mgR\alpha K}{K^2},\quad q = \Bigl(\frac{mgR\alpha}{K}\Bigr)^2 .
+   K &= I_1 + mR^2(\alpha - \sigma)^2,\qquad J = I_3 + mR^2(1 - \sigma\alpha),\\
+   p &= \frac{J^2\omega_3^2 + 2\sigma mgR\alpha K}{K^2},\qquad q = \Bigl(\frac{mgR\alpha}{K}\Bigr)^2 .
 
 All four roots are imaginary (spectral stability) iff :math:`p > 0` and
 :math:`p^2 \ge 4q`.  At θ = 0 this always holds; at θ = π it holds iff

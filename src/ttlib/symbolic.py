@@ -64,11 +64,11 @@ def frame_vectors() -> dict[str, sp.Matrix]:
 
     .. math::
 
-       \hat z = (-\sin\theta, 0, \cos\theta),\quad
-       a = R(\sin\theta, 0, \alpha-\cos\theta),\quad
-       \omega = (-\dot\varphi\sin\theta, \dot\theta, \omega_3),\\
-       L = (I_1\omega_1, I_1\omega_2, I_3\omega_3),\quad
-       \omega_{\rm ref} = (-\dot\varphi\sin\theta, \dot\theta, \dot\varphi\cos\theta).
+       \hat z &= (-\sin\theta, 0, \cos\theta),\quad
+       a = R(\sin\theta, 0, \alpha-\cos\theta),\\
+       \omega &= (-\dot\varphi\sin\theta, \dot\theta, \omega_3),\quad
+       L = (I_1\omega_1, I_1\omega_2, I_3\omega_3),\\
+       \omega_{\rm ref} &= (-\dot\varphi\sin\theta, \dot\theta, \dot\varphi\cos\theta).
 
     Returns
     -------
@@ -414,9 +414,9 @@ def paper_separation() -> dict[str, sp.Expr]:
 
     .. math::
 
-       g(z) = \tfrac12 I_3\bigl(\beta((\alpha-z)^2 + 1 - z^2) + \gamma\bigr),\qquad
-       V = mgR(1-\alpha z) + \frac{1}{2I_3 d(z)}\Bigl[\frac{M^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
-           + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)M}{\gamma}\Bigr],
+       g(z) &= \tfrac12 I_3\bigl(\beta((\alpha-z)^2 + 1 - z^2) + \gamma\bigr),\\
+       V &= mgR(1-\alpha z) + \frac{1}{2I_3 d(z)}\Bigl[\frac{M^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}\\
+         &\qquad + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)M}{\gamma}\Bigr],
 
     with :math:`M = \lambda\sqrt{d(z)} + (\alpha-z)D`.
 
@@ -493,8 +493,8 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
     .. math::
 
        V|_{\lambda=0} &= \frac{D^2}{2I_3d}\Bigl[\beta(1-z^2) + 1
-           + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
-           + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
+           + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}\\
+           &\qquad + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
        V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\\
        g &= \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
 

@@ -65,8 +65,8 @@ The azimuth and spin follow from partial fractions in :math:`1\mp u`:
 
 .. math::
 
-   \dot\varphi = \frac{L_z - L_3u}{I_1(1-u^2)} = \frac{a}{1-u} + \frac{b}{1+u},\qquad
-   \dot\psi = \frac{L_3}{I_3} - \dot\varphi\,u
+   \dot\varphi &= \frac{L_z - L_3u}{I_1(1-u^2)} = \frac{a}{1-u} + \frac{b}{1+u},\\
+   \dot\psi &= \frac{L_3}{I_3} - \dot\varphi\,u
             = L_3\Bigl(\frac1{I_3}-\frac1{I_1}\Bigr) - \frac{a}{1-u} + \frac{b}{1+u},
 
 :math:`a = (L_z-L_3)/(2I_1)`, :math:`b = (L_z+L_3)/(2I_1)`.  With

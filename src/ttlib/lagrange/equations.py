@@ -25,9 +25,9 @@ def euler_rhs(top: "LagrangeTop", t: float, y: ArrayLike) -> NDArray:
 
     .. math::
 
-       \ddot\theta = \dot\varphi^2 sc - \frac{I_3}{I_1}\omega_3\dot\varphi s + \frac{Mgl}{I_1}s,\qquad
-       \ddot\varphi = \frac{\dot\theta\,(I_3\omega_3 - 2I_1\dot\varphi c)}{I_1 s},\qquad
-       \dot\omega_3 = 0,\qquad \dot\psi = \omega_3 - \dot\varphi c.
+       \ddot\theta &= \dot\varphi^2 sc - \frac{I_3}{I_1}\omega_3\dot\varphi s + \frac{Mgl}{I_1}s,\qquad
+       \ddot\varphi = \frac{\dot\theta\,(I_3\omega_3 - 2I_1\dot\varphi c)}{I_1 s},\\
+       \dot\omega_3 &= 0,\qquad \dot\psi = \omega_3 - \dot\varphi c.
 
     Parameters
     ----------

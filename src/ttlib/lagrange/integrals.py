@@ -192,8 +192,8 @@ def cubic(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[NDArray, 
 
     .. math::
 
-       f(u) = \frac{2}{I_1}\Bigl(E - \frac{L_3^2}{2I_3} - Mgl\,u\Bigr)(1-u^2) - \Bigl(\frac{L_z-L_3u}{I_1}\Bigr)^2
-            = c_3u^3 + c_2u^2 + c_1u + c_0,
+       f(u) &= \frac{2}{I_1}\Bigl(E - \frac{L_3^2}{2I_3} - Mgl\,u\Bigr)(1-u^2) - \Bigl(\frac{L_z-L_3u}{I_1}\Bigr)^2\\
+            &= c_3u^3 + c_2u^2 + c_1u + c_0,
 
     :math:`c_3 = 2Mgl/I_1`, :math:`c_2 = -2E'/I_1 - L_3^2/I_1^2`,
     :math:`c_1 = -2Mgl/I_1 + 2L_zL_3/I_1^2`, :math:`c_0 = 2E'/I_1 - L_z^2/I_1^2`,
