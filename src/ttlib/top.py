@@ -169,8 +169,8 @@ def _default_top() -> TippeTop:
     return TippeTop(m=m, R=R, alpha=0.3, I1=0.94 * I3, I3=I3, g=9.81)
 
 
-#: The book's default top: m = 0.02 kg, R = 0.02 m, α = 0.3, I3 = 0.4 mR²,
-#: I1 = 0.94 I3 (β = 2.5, γ = 0.94), the values used for the simulations in
-#: N. Rutstam, SIGMA 8 (2012) 019.  It satisfies 1 − α < γ < 1 + α, the
+#: The book's default top, with m = 0.02 kg, R = 0.02 m, α = 0.3, I3 = 0.4 mR²,
+#: I1 = 0.94 I3 (β = 2.5, γ = 0.94), the values that N. Rutstam, SIGMA 8 (2012)
+#: 019, gives for its Figs. 3–4.  It satisfies 1 − α < γ < 1 + α, the
 #: condition under which a tippe top inverts.
 DEFAULT_TOP: TippeTop = _default_top()
