@@ -862,15 +862,9 @@ def sliding_conservation_identities() -> dict[str, sp.Expr]:
 
     With :math:`a = R(\alpha\hat 3 - \hat z)`, :math:`L = I_1\omega + (I_3-I_1)(\omega\cdot\hat 3)\hat 3`,
     a contact force F and the velocity v of the centre of mass (all components
-    free symbols):
-
-    .. math::
-
-       \frac{d}{dt}(L\cdot a) &= (a\times F)\cdot a + L\cdot(R\alpha\,\omega\times\hat 3),\\
-       &\dot E - F\cdot v_A \quad\text{with}\quad v_A = v + \omega\times a,
-
-    expanded.  Both vanish: λ is conserved and :math:`\dot E = F\cdot v_A` for any
-    force at the contact point.
+    free symbols): :math:`\frac{d}{dt}(L\cdot a) = (a\times F)\cdot a + L\cdot(R\alpha\,\omega\times\hat 3)`
+    and :math:`\dot E - F\cdot v_A` with :math:`v_A = v + \omega\times a`, expanded.  Both
+    vanish: λ is conserved and :math:`\dot E = F\cdot v_A` for any force at the contact point.
 
     Returns
     -------
