@@ -118,7 +118,14 @@ def _missing_reference(app, env, node, contnode):
 
 
 def _process_docstring(app, what, name, obj, options, lines):
-    lines[:] = [_escape_bars(ln) for ln in lines]
+    out, in_doctest = [], False
+    for ln in lines:
+        if ln.lstrip().startswith(">>>"):
+            in_doctest = True           # a doctest block runs to the next blank line, output included
+        elif not ln.strip():
+            in_doctest = False
+        out.append(ln if in_doctest else _escape_bars(ln))
+    lines[:] = out
 
 
 def _config_inited(app, config):
