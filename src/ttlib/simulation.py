@@ -368,6 +368,32 @@ def expected_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float = RTOL,
     :math:`\propto \mathrm{rtol}^{-1/8}` for the 8th-order method; at least
     ``(t[-1] - t[0]) / max_step``.
 
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters (its pendulum rate :math:`\sqrt{g/R}` [rad/s]).
+    y0 : ndarray, shape (6,)
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
+    t : ndarray, shape (N,)
+        Output times [s]; only ``t[0]`` and ``t[-1]`` matter.
+    rtol : float, optional
+        The solver's relative tolerance (default :data:`RTOL`).
+    max_step : float, optional
+        The solver's largest step [s] (default no limit).
+
+    Returns
+    -------
+    float
+        The expected number of accepted steps (an estimate, within about 2x).
+
+    Raises
+    ------
+    ValueError
+        If ``rtol`` is not a positive number.
+
+    Examples
+    --------
     >>> import numpy as np
     >>> from ttlib import DEFAULT_TOP
     >>> f"{expected_steps(DEFAULT_TOP, np.array([1.0, 0, 0, 0, 0, 1e8]), np.array([0.0, 2.0])):.1e}"
@@ -382,7 +408,42 @@ def expected_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float = RTOL,
 
 def check_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float, max_step: float,
                 max_steps: float) -> None:
-    """Refuse, with a ``ValueError``, an integration expected to take more than ``max_steps`` steps."""
+    """Refuse, with a ``ValueError``, an integration expected to take more than ``max_steps`` steps.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    y0 : ndarray, shape (6,)
+        Initial Euler state [rad, rad/s].
+    t : ndarray, shape (N,)
+        Output times [s].
+    rtol : float
+        The solver's relative tolerance.
+    max_step : float
+        The solver's largest step [s].
+    max_steps : float
+        The largest accepted :func:`expected_steps`, positive.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ValueError
+        If ``max_steps`` is not a positive number, or the run is expected to
+        take more than ``max_steps`` steps (the message names ``y0``,
+        ``t_eval``, the spin, the time span and the expected count).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib import DEFAULT_TOP
+    >>> check_steps(DEFAULT_TOP, np.array([1.0, 0, 0, 0, 0, 100.0]), np.array([0.0, 2.0]),
+    ...             RTOL, np.inf, MAX_STEPS) is None
+    True
+    """
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, float)) or not max_steps > 0:
         raise ValueError(f"max_steps must be a positive number, got {max_steps!r}")
     n = expected_steps(top, y0, t, rtol, max_step)

@@ -37,13 +37,20 @@ __all__ = [
     "V_lambda0_curvature", "convexity_cubic_at_alpha", "h_prime_numerator",
 ]
 
+#: the time t [s] (a real sympy symbol)
 t = sp.Symbol("t", real=True)
+#: the parameters m [kg], R [m], I1, I3 [kg m²] and g [m/s²] of :class:`~ttlib.top.TippeTop` (positive sympy symbols)
 m, R, I1, I3, g = sp.symbols("m R I_1 I_3 g", positive=True)
+#: the offset α of the centre of mass in units of R [-] (a positive sympy symbol)
 alpha = sp.Symbol("alpha", positive=True)
 
+#: the Euler angle θ(t) [rad], the inclination of the symmetry axis (a sympy function of :data:`t`)
 theta = sp.Function("theta", real=True)(t)
+#: the Euler angle φ(t) [rad], the azimuth of the symmetry axis (a sympy function of :data:`t`)
 phi = sp.Function("varphi", real=True)(t)
+#: the Euler angle ψ(t) [rad], the rotation about the symmetry axis (a sympy function of :data:`t`)
 psi = sp.Function("psi", real=True)(t)
+#: the spin ω3(t) = ψ̇ + φ̇ cos θ [rad/s] (a sympy function of :data:`t`)
 omega3 = sp.Function("omega_3", real=True)(t)
 
 
@@ -57,11 +64,11 @@ def frame_vectors() -> dict[str, sp.Matrix]:
 
     .. math::
 
-       \hat z = (-\sin\theta, 0, \cos\theta),\quad
-       a = R(\sin\theta, 0, \alpha-\cos\theta),\quad
-       \omega = (-\dot\varphi\sin\theta, \dot\theta, \omega_3),\\
-       L = (I_1\omega_1, I_1\omega_2, I_3\omega_3),\quad
-       \omega_{\rm ref} = (-\dot\varphi\sin\theta, \dot\theta, \dot\varphi\cos\theta).
+       \hat z &= (-\sin\theta, 0, \cos\theta),\quad
+       a = R(\sin\theta, 0, \alpha-\cos\theta),\\
+       \omega &= (-\dot\varphi\sin\theta, \dot\theta, \omega_3),\quad
+       L = (I_1\omega_1, I_1\omega_2, I_3\omega_3),\\
+       \omega_{\rm ref} &= (-\dot\varphi\sin\theta, \dot\theta, \dot\varphi\cos\theta).
 
     Returns
     -------
@@ -407,9 +414,9 @@ def paper_separation() -> dict[str, sp.Expr]:
 
     .. math::
 
-       g(z) = \tfrac12 I_3\bigl(\beta((\alpha-z)^2 + 1 - z^2) + \gamma\bigr),\qquad
-       V = mgR(1-\alpha z) + \frac{1}{2I_3 d(z)}\Bigl[\frac{M^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
-           + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)M}{\gamma}\Bigr],
+       g(z) &= \tfrac12 I_3\bigl(\beta((\alpha-z)^2 + 1 - z^2) + \gamma\bigr),\\
+       V &= mgR(1-\alpha z) + \frac{1}{2I_3 d(z)}\Bigl[\frac{M^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}\\
+         &\qquad + D^2(\beta(1-z^2)+1) + \frac{2D\beta(\alpha-z)M}{\gamma}\Bigr],
 
     with :math:`M = \lambda\sqrt{d(z)} + (\alpha-z)D`.
 
@@ -440,13 +447,31 @@ def jellett_coordinate_form() -> sp.Expr:
 
     It equals :math:`-L\cdot a/R` of :func:`frame_vectors` (the paper's
     :math:`\lambda = -L\cdot a` has an extra factor R).
+
+    Returns
+    -------
+    sympy.Expr
+        λ [kg m²/s] in the functions of ``t`` of :func:`integral_expressions`.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> sp.simplify(jellett_coordinate_form() - integral_expressions()["lambda"])
+    0
     """
     s, c = sp.sin(theta), sp.cos(theta)
     return I1 * _d(phi) * s**2 - (alpha - c) * I3 * omega3
 
 
 def paper_integrals() -> dict[str, sp.Expr]:
-    r"""The paper's E and D in Euler angles, as printed, in the functions of ``t`` of :func:`integral_expressions`."""
+    """The paper's E and D in Euler angles, as printed, in the functions of ``t`` of :func:`integral_expressions`.
+
+    Returns
+    -------
+    dict
+        ``"E"`` [J] and ``"D"`` [kg m²/s] -> sympy expression, transcribed from the
+        paper (the errata compare them with :func:`integral_expressions`).
+    """
     s, c = sp.sin(theta), sp.cos(theta)
     thd, phd, w3 = _d(theta), _d(phi), omega3
     A = alpha - c
@@ -468,10 +493,15 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
     .. math::
 
        V|_{\lambda=0} &= \frac{D^2}{2I_3d}\Bigl[\beta(1-z^2) + 1
-           + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}
-           + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
-       V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\qquad
-       g = \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
+           + \frac{(\alpha-z)^2(\beta(\alpha-z)^2+\gamma)}{\gamma^2(1-z^2)}\\
+           &\qquad + \frac{2\beta(\alpha-z)^2}{\gamma}\Bigr] + mgR(1-\alpha z),\\
+       V|_{D=0} &= \frac{\lambda^2(mR^2(\alpha-z)^2 + I_1)}{2I_1^2(1-z^2)} + mgR(1-\alpha z),\\
+       g &= \tfrac12\bigl(I_1 + mR^2((\alpha-z)^2 + 1 - z^2)\bigr).
+
+    Returns
+    -------
+    dict
+        ``"V_lambda0"``, ``"V_D0"`` [J] and ``"g"`` [kg m²] -> sympy expression.
     """
     sep = separation()
     z, Dz, lz, _ = sep["symbols"]
@@ -487,23 +517,59 @@ def corrected_special_cases() -> dict[str, sp.Expr]:
 
 
 def V_lambda0_curvature() -> sp.Expr:
-    r""":math:`\partial_z^2 V(z, D, 0)`, factored (V of :func:`separation`; the appendix's list c, convexity)."""
+    r""":math:`\partial_z^2 V(z, D, 0)`, factored (V of :func:`separation`; the appendix's list c, convexity).
+
+    Returns
+    -------
+    sympy.Expr
+        In the symbols ``z, D`` of :func:`separation` and the parameters [J]; its
+        sign decides the convexity of V at λ = 0.
+    """
     z, _, lam, _ = separation()["symbols"]
     V0 = separation()["V"].subs(lam, 0)
     return sp.factor(sp.simplify(sp.diff(V0, z, 2)))
 
 
 def convexity_cubic_at_alpha() -> sp.Expr:
-    r"""The cubic :math:`p(z) = z^3 - \tfrac32\frac{1+\alpha^2}{\alpha}z^2 + 3z - \frac{1+\alpha^2}{2\alpha}` of the
-    paper's convexity argument at its local maximum z = α, factored: :math:`-(\alpha^2-1)^2/(2\alpha)`."""
+    r"""The cubic of the paper's convexity argument at its local maximum z = α, factored.
+
+    .. math::
+
+       p(z) = z^3 - \tfrac32\frac{1+\alpha^2}{\alpha}z^2 + 3z - \frac{1+\alpha^2}{2\alpha},
+       \qquad p(\alpha) = -\frac{(\alpha^2-1)^2}{2\alpha}.
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`p(\alpha)` in a positive symbol ``alpha`` [-]; negative for α ≠ 1.
+
+    Examples
+    --------
+    >>> convexity_cubic_at_alpha()
+    -(alpha - 1)**2*(alpha + 1)**2/(2*alpha)
+    """
     a, z = sp.symbols("alpha z", positive=True)
     p = z**3 - sp.Rational(3, 2) * (1 + a**2) / a * z**2 + 3 * z - (1 + a**2) / (2 * a)
     return sp.factor(p.subs(z, a))
 
 
 def h_prime_numerator() -> sp.Expr:
-    r""":math:`h'(z)\,d^{3/2}` for :math:`h = (\alpha - z)/\sqrt d`, :math:`d = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`,
-    factored: :math:`\gamma(\alpha\beta z - \beta - 1)`, in plain positive symbols alpha, beta, gamma, z."""
+    r""":math:`h'(z)\,d^{3/2}` for :math:`h = (\alpha - z)/\sqrt d`, :math:`d = \gamma + \beta(\alpha-z)^2 + \beta\gamma(1-z^2)`, factored.
+
+    The result, :math:`\gamma(\alpha\beta z - \beta - 1)`, is negative on
+    [−1, 1] for α < 1, so h is strictly decreasing (the paper prints h' without
+    the minus sign).
+
+    Returns
+    -------
+    sympy.Expr
+        In plain positive symbols ``alpha, beta, gamma, z`` [-].
+
+    Examples
+    --------
+    >>> h_prime_numerator()
+    gamma*(alpha*beta*z - beta - 1)
+    """
     a, b, c, z = sp.symbols("alpha beta gamma z", positive=True)
     d = c + b * (a - z)**2 + b * c * (1 - z**2)
     return sp.factor(sp.simplify(sp.diff((a - z) / sp.sqrt(d), z) * d**sp.Rational(3, 2)))

@@ -72,6 +72,8 @@ def integrals(top: "LagrangeTop", theta: ArrayLike, theta_dot: ArrayLike, phi_do
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     theta, theta_dot, phi_dot, omega3 : array_like
         [rad, rad/s, rad/s, rad/s], broadcast together.
 
@@ -100,6 +102,8 @@ def vector_integrals(top: "LagrangeTop", y: ArrayLike) -> tuple[NDArray, NDArray
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     y : array_like, shape (6,) or (6, k)
         ``(omega, e3)`` in the inertial frame; regular at the poles.
 
@@ -132,6 +136,8 @@ def effective_potential(top: "LagrangeTop", theta: ArrayLike, L3: ArrayLike, Lz:
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     theta : array_like
         [rad].
     L3, Lz : array_like
@@ -186,8 +192,8 @@ def cubic(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[NDArray, 
 
     .. math::
 
-       f(u) = \frac{2}{I_1}\Bigl(E - \frac{L_3^2}{2I_3} - Mgl\,u\Bigr)(1-u^2) - \Bigl(\frac{L_z-L_3u}{I_1}\Bigr)^2
-            = c_3u^3 + c_2u^2 + c_1u + c_0,
+       f(u) &= \frac{2}{I_1}\Bigl(E - \frac{L_3^2}{2I_3} - Mgl\,u\Bigr)(1-u^2) - \Bigl(\frac{L_z-L_3u}{I_1}\Bigr)^2\\
+            &= c_3u^3 + c_2u^2 + c_1u + c_0,
 
     :math:`c_3 = 2Mgl/I_1`, :math:`c_2 = -2E'/I_1 - L_3^2/I_1^2`,
     :math:`c_1 = -2Mgl/I_1 + 2L_zL_3/I_1^2`, :math:`c_0 = 2E'/I_1 - L_z^2/I_1^2`,
@@ -195,6 +201,8 @@ def cubic(top: "LagrangeTop", L3: float, Lz: float, E: float) -> tuple[NDArray, 
 
     Parameters
     ----------
+    top : LagrangeTop
+        The top's parameters (``self`` when called as a method of :class:`~ttlib.lagrange.LagrangeTop`).
     L3, Lz : float
         [kg m²/s].
     E : float
