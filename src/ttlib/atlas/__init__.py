@@ -33,15 +33,21 @@ from .classification import (  # noqa: F401
     KINDS, PRECESSION_NODES, net_precession, Classification, classify, MAP_CODES, kind_map, well_count,
 )
 from .curves import (  # noqa: F401
-    pole_coefficient, pole_curvature, pole_threshold, VerticalRotations, vertical_rotations, CuspSurface, cusp_surface, Curve, special_curves,
+    pole_coefficient, pole_curvature, pole_local_threshold, pole_threshold, VerticalRotations, vertical_rotations, CuspSurface, cusp_surface, Curve, special_curves,
 )
 
 __all__ = [
     "ATLAS_GRID", "V_theta_complex", "dV_dtheta", "minimal_surface", "local_minima",
-    "Classification", "classify", "KINDS", "pole_curvature", "pole_coefficient", "pole_threshold", "VerticalRotations",
+    "Classification", "classify", "KINDS", "pole_curvature", "pole_coefficient", "pole_local_threshold", "pole_threshold", "VerticalRotations",
     "vertical_rotations", "h_ratio", "CuspSurface", "cusp_surface", "Curve", "special_curves",
     "MAP_CODES", "kind_map", "well_count", "PRECESSION_NODES", "net_precession", "dV_dz", "d2V_dz2",
 ]
 
 #: the former private name, still used by book/06_atlas.ipynb: use :func:`pole_coefficient`
 _pole_K = pole_coefficient
+
+from .folds import (  # noqa: E402,F401
+    pole_series, fold_gamma, h_turning_point, is_folded, maxwell_threshold,
+)
+
+__all__ += ["pole_series", "fold_gamma", "h_turning_point", "is_folded", "maxwell_threshold"]

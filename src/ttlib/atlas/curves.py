@@ -20,7 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
 __all__ = [
-    "pole_coefficient", "pole_curvature", "pole_threshold", "VerticalRotations", "vertical_rotations", "CuspSurface",
+    "pole_coefficient", "pole_curvature", "pole_local_threshold", "pole_threshold", "VerticalRotations", "vertical_rotations", "CuspSurface",
     "cusp_surface", "Curve", "special_curves",
 ]
 
@@ -96,15 +96,51 @@ def pole_coefficient(top: "TippeTop", pole: int) -> float:
     return (64 * slope(h / 4) - 20 * slope(h / 2) + slope(h)) / 45
 
 
-def pole_threshold(top: "TippeTop", pole: int) -> float:
-    r"""The |λ| above which the vertical rotation at the pole is a minimum of V [kg m²/s].
+def pole_local_threshold(top: "TippeTop", pole: int) -> float:
+    r"""The |λ| above which the vertical rotation at the pole is a (local) minimum of V [kg m²/s].
 
     :math:`\lambda_c^2 = -(\pm\alpha mgR)/K_\pm` (:func:`pole_curvature`): 0 if the
     pole is a minimum for every spin (θ = 0 for a tippe top), ``inf`` if for none.
-    Above it the vertical rotation lies on the minimal surface (the pole is then
-    the global minimum: V has a single well, see the atlas chapter); below it, its
-    energy V(pole) lies *above* the surface, on the boundary of the nutations that
-    reach the pole — an energetically unstable vertical spin.
+
+    Parameters
+    ----------
+    top : TippeTop
+    pole : {+1, -1}
+
+    Returns
+    -------
+    float
+        :math:`\lambda_c` [kg m²/s].
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> lc = pole_local_threshold(top, -1)
+    >>> bool(abs(pole_curvature(top, -1, lc)) < 1e-9 * top.mgR)   # V'' changes sign there
+    True
+    """
+    K = pole_coefficient(top, pole)
+    grav = pole * top.alpha * top.mgR
+    if grav >= 0 and K >= 0:
+        return 0.0
+    if grav < 0 and K > 0:
+        return float(np.sqrt(-grav / K))
+    return float("inf")
+
+
+@lru_cache(maxsize=64)
+def pole_threshold(top: "TippeTop", pole: int) -> float:
+    r"""The |λ| from which on the vertical rotation at the pole lies on the minimal surface [kg m²/s].
+
+    Above the local threshold :math:`\lambda_c` (:func:`pole_local_threshold`,
+    :math:`\lambda_c^2 = -(\pm\alpha mgR)/K_\pm`) the pole is a local minimum of V.  Where the
+    surface does not fold there (V has one well), it is then the global minimum and
+    :math:`\lambda_c` is returned.  Where it folds (:mod:`ttlib.atlas.folds`), another well is
+    lower just past :math:`\lambda_c`, and the vertical rotation joins the surface only at the
+    Maxwell point where both wells have equal energy (:func:`ttlib.atlas.folds.maxwell_threshold`).
+    Below the threshold, its energy V(pole) lies *above* the surface.  For the upright pole with
+    :math:`\lambda_c = 0`, 0 is returned (whether the upright spin is the global minimum at a
+    given λ is ``vertical_rotations(...).on_surface``).
 
     Parameters
     ----------
@@ -116,24 +152,22 @@ def pole_threshold(top: "TippeTop", pole: int) -> float:
     Returns
     -------
     float
-        :math:`\lambda_c` [kg m²/s], 0 or ``inf`` in the limiting cases.
+        [kg m²/s], 0 or ``inf`` in the limiting cases.
 
     Examples
     --------
     >>> from ttlib import DEFAULT_TOP as top
     >>> pole_threshold(top, 1)                          # the upright spin: a minimum for every lambda
     0.0
-    >>> lc = pole_threshold(top, -1)
-    >>> bool(abs(pole_curvature(top, -1, lc)) < 1e-9 * top.mgR)   # V'' changes sign there
+    >>> pole_threshold(top, -1) == pole_local_threshold(top, -1)    # no fold: the local threshold
     True
     """
-    K = pole_coefficient(top, pole)
-    grav = pole * top.alpha * top.mgR
-    if grav >= 0 and K >= 0:
-        return 0.0
-    if grav < 0 and K > 0:
-        return float(np.sqrt(-grav / K))
-    return float("inf")          # K < 0: the spin destabilises; no admissible top found with it
+    from .folds import maxwell_threshold
+
+    lc = pole_local_threshold(top, pole)
+    if lc == 0.0 or not np.isfinite(lc):
+        return lc
+    return maxwell_threshold(top, pole, lc)
 
 
 @dataclass(frozen=True)
@@ -151,8 +185,10 @@ class VerticalRotations:
     E : ndarray
         The energy V(pole) [J].
     on_surface : ndarray of bool
-        Whether the pole is the minimum of V (|λ| ≥ :func:`pole_threshold`), i.e. the
-        vertical rotation is a point of the minimal surface.
+        Whether the pole is the global minimum of V, i.e. the vertical rotation is a point of
+        the minimal surface: |λ| ≥ the local threshold (:func:`pole_local_threshold`) and
+        V(pole) not above :func:`ttlib.atlas.minimal_surface` (relative 1e-12).  Without folds
+        this is |λ| ≥ :func:`pole_threshold`.
     """
 
     pole: int
@@ -202,8 +238,9 @@ def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRo
     D = r * lam
     E = P.V_theta(top, np.full(lam.shape, 0.0 if pole == 1 else np.pi), D, lam)
     w3 = D / (top.I3 * np.sqrt(routh_d(top, float(pole))))
-    return VerticalRotations(pole=pole, D=D, lam=lam, omega3=w3, E=np.asarray(E),
-                             on_surface=np.abs(lam) >= pole_threshold(top, pole))
+    E_min, _ = minimal_surface(top, D, lam)
+    on = (np.abs(lam) >= pole_local_threshold(top, pole)) & (E <= E_min + 1e-12 * (top.mgR + np.abs(E_min)))
+    return VerticalRotations(pole=pole, D=D, lam=lam, omega3=w3, E=np.asarray(E), on_surface=np.asarray(on))
 
 
 # ----------------------------------------------------------------------------- the cusp surface
@@ -211,37 +248,62 @@ def vertical_rotations(top: "TippeTop", pole: int, lam: ArrayLike) -> VerticalRo
 
 @dataclass(frozen=True)
 class CuspSurface:
-    """Where φ̇ vanishes at a turning latitude: the surface that separates waves from loops.
+    """Where φ̇ vanishes at a turning latitude: the surface(s) that separate waves from loops.
 
     Attributes
     ----------
     exists : ndarray of bool
-        Whether some latitude has φ̇ = 0 for this (D, λ): :math:`-\\lambda/D \\in [h(1), h(-1)]`.
+        Whether some latitude has φ̇ = 0 for this (D, λ): :math:`-\\lambda/D` in the range of h on [−1, 1].
     theta : ndarray
-        The cusp latitude θc [rad], root of :math:`\\lambda + h(\\cos\\theta_c)D = 0`; NaN where
-        ``exists`` is False (no such latitude).
+        The cusp latitude θc [rad] of lowest cusp energy, a root of :math:`\\lambda + h(\\cos\\theta_c)D = 0`;
+        NaN where ``exists`` is False.
     E : ndarray
-        The cusp energy :math:`V(\\cos\\theta_c, D, \\lambda)` [J]; ``inf`` where ``exists`` is False
-        (no energy gives cusps).
+        Its cusp energy :math:`V(\\cos\\theta_c, D, \\lambda)` [J]; ``inf`` where ``exists`` is False.
     at : ndarray of str
-        ``"theta1"`` if θc lies above the precession latitude (θc < θ_min: the cusps
-        sit on the upper turning circle), ``"theta2"`` if below; ``""`` where none.
+        ``"theta1"`` if θc lies above the precession latitude of the global well (θc < θ_min),
+        ``"theta2"`` if below; ``""`` where none.
+    thetas : ndarray, shape (..., 2)
+        Every cusp latitude [rad], increasing, NaN-padded: two where h is not monotone
+        (:math:`\\alpha > 1 + I_3/(mR^2)`, :func:`ttlib.atlas.folds.h_turning_point`) and
+        :math:`-\\lambda/D` lies between its minimum and both end values, else at most one.
+    energies : ndarray, shape (..., 2)
+        Their cusp energies [J], ``inf``-padded.
     """
 
     exists: NDArray
     theta: NDArray
     E: NDArray
     at: NDArray
+    thetas: NDArray
+    energies: NDArray
+
+
+def _h_roots(top, target, lo, hi):
+    """Roots z in [lo, hi] of h(z) = target (h monotone there), NaN where target is outside h([lo, hi])."""
+    from scipy.optimize import elementwise
+
+    h_lo, h_hi = h_ratio(top, lo), h_ratio(top, hi)
+    inside = (target - h_lo) * (target - h_hi) <= 0
+    z = np.full(target.shape, np.nan)
+    if np.any(inside):
+        res = elementwise.find_root(lambda zz, tt: h_ratio(top, np.clip(zz, -1.0, 1.0)) - tt,
+                                    (np.full(inside.sum(), lo), np.full(inside.sum(), hi)), args=(target[inside],),
+                                    tolerances=dict(xatol=4 * np.finfo(float).eps, xrtol=0.0))
+        z[inside] = np.clip(res.x, -1.0, 1.0)
+    return z
 
 
 def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
-    r"""The cusp energy :math:`E_c(D, \lambda)`, vectorised: waves for :math:`E_{\min} < E < E_c`, loops above.
+    r"""The cusp energies :math:`E_c(D, \lambda)`, vectorised: where φ̇ = 0 at a turning latitude.
 
     At :math:`E = E_c` the turning latitude θc has :math:`\dot\theta = \dot\varphi = 0`
-    (cusps).  Below :math:`E_c` the band :math:`[\theta_1, \theta_2]` does not reach θc and
-    φ̇ keeps its sign; above, it contains θc and φ̇ changes sign (loops).  Since h
-    is monotone, θc is unique; it is found by ``brentq``-type bracketing
-    (``scipy.optimize.elementwise.find_root``) in z.
+    (cusps); there :math:`\ddot\theta = -mgR\alpha\sin\theta_c/(2g(\cos\theta_c)) < 0`, so θc is
+    always the lower turning latitude θ2 of its well's band.  Below :math:`E_c` the band does not
+    reach θc and φ̇ keeps its sign; above, it contains θc and φ̇ changes sign (loops).  θc solves
+    :math:`h(\cos\theta_c) = -\lambda/D`; h is monotone unless :math:`\alpha > 1 + I_3/(mR^2)`, when it has one
+    minimum at :math:`z^* = (1 + I_3/(mR^2))/\alpha` and there can be two cusp latitudes: every one is
+    returned (``thetas``), each found by bracketing (``scipy.optimize.elementwise.find_root``) on a
+    monotone piece of h.
 
     Parameters
     ----------
@@ -253,35 +315,56 @@ def cusp_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> CuspSurface:
     Returns
     -------
     CuspSurface
-        Arrays of the broadcast shape.
+        Arrays of the broadcast shape (``thetas``, ``energies`` with a trailing axis of 2).
 
     Raises
     ------
     ValueError
         If ``D`` or ``lam`` is not finite.
+
+    Examples
+    --------
+    >>> from ttlib import TippeTop
+    >>> top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=2.0, beta=2.0, gamma=1.0)   # alpha > 1 + 1/beta
+    >>> c = cusp_surface(top, 1e-4, -1e-4 * 0.99 * float(h_ratio(top, 1.0)))
+    >>> int(np.isfinite(c.thetas).sum())
+    2
     """
-    from scipy.optimize import elementwise
+    from .folds import h_turning_point
 
     D, lam = np.broadcast_arrays(check_finite("D", D), check_finite("lam", lam))
-    h_top, h_bottom = float(h_ratio(top, 1.0)), float(h_ratio(top, -1.0))
     with np.errstate(divide="ignore", invalid="ignore"):
         target = np.where(D != 0, -lam / np.where(D != 0, D, 1.0), np.inf)
-    exists = (D != 0) & (target >= h_top) & (target <= h_bottom)
-    theta = np.full(D.shape, np.nan)
-    E = np.full(D.shape, np.inf)
+    target = np.where(D != 0, target, np.inf)
+    zs = h_turning_point(top.alpha, 1.0 / top.beta)
+    pieces = [(-1.0, 1.0)] if np.isnan(zs) else [(-1.0, float(zs)), (float(zs), 1.0)]
+    finite = np.isfinite(target)
+    zroots = np.full(D.shape + (2,), np.nan)
+    for j, (lo, hi) in enumerate(pieces):
+        zr = np.full(D.shape, np.nan)
+        if np.any(finite):
+            zr[finite] = _h_roots(top, target[finite], lo, hi)
+        zroots[..., j] = zr
+    if len(pieces) == 2:       # a root exactly at z* is found on both pieces: keep one
+        same = np.abs(zroots[..., 0] - zroots[..., 1]) <= 8 * np.finfo(float).eps
+        zroots[..., 1] = np.where(same, np.nan, zroots[..., 1])
+    thetas = np.sort(np.arccos(zroots), axis=-1)             # NaN last
+    energies = np.full(thetas.shape, np.inf)
+    ok = np.isfinite(thetas)
+    if np.any(ok):
+        Db = np.broadcast_to(D[..., None], thetas.shape)
+        lb = np.broadcast_to(lam[..., None], thetas.shape)
+        energies[ok] = P.V_theta(top, thetas[ok], Db[ok], lb[ok])
+    exists = ok.any(axis=-1)
+    best = np.argmin(energies, axis=-1)
+    theta = np.where(exists, np.take_along_axis(thetas, best[..., None], axis=-1)[..., 0], np.nan)
+    E = np.where(exists, np.take_along_axis(energies, best[..., None], axis=-1)[..., 0], np.inf)
     at = np.full(D.shape, "", dtype=object)
     if np.any(exists):
-        tg = target[exists]
-        res = elementwise.find_root(lambda z, t: h_ratio(top, z) - t,
-                                    (np.full(tg.shape, -1.0), np.full(tg.shape, 1.0)), args=(tg,),
-                                    tolerances=dict(xatol=4 * np.finfo(float).eps, xrtol=0.0))
-        zc = np.clip(res.x, -1.0, 1.0)
-        thc = np.arccos(zc)
-        theta[exists] = thc
-        E[exists] = P.V_theta(top, thc, D[exists], lam[exists])
         _, th_min = minimal_surface(top, D[exists], lam[exists])
-        at[exists] = np.where(thc < th_min, "theta1", "theta2")
-    return CuspSurface(exists=exists[()], theta=theta[()], E=E[()], at=at[()] if at.ndim else at)
+        at[exists] = np.where(theta[exists] < th_min, "theta1", "theta2")
+    return CuspSurface(exists=exists[()], theta=theta[()], E=E[()], at=at[()] if at.ndim else at,
+                       thetas=thetas, energies=energies)
 
 
 # ----------------------------------------------------------------------------- the special curves
