@@ -12,7 +12,7 @@ from .. import potential as P
 from .. import separation as S
 from ..potential import dV_dtheta
 from ..validation import check_finite
-from .surface import minimal_surface
+from .surface import local_minima, minimal_surface
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
@@ -116,7 +116,7 @@ class Classification:
     theta2: NDArray
 
 
-def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
+def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, theta0: ArrayLike | None = None, *,
              rtol: float = 1e-9) -> Classification:
     r"""Classify rolling motions by their integrals (vectorised).
 
@@ -136,12 +136,22 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
       (:func:`net_precession`).  With D = λ = 0,
       φ̇ ≡ 0 and the axis swings in a vertical plane: ``"planar"``.
 
+    Where V has two wells (a folded minimal surface, :mod:`ttlib.atlas.folds`), one triple
+    can belong to two motions, one in each well whose minimum lies below E.  ``theta0``
+    picks the well, as in :func:`ttlib.separation.turning_points`: the motion whose band
+    contains θ0; "on the surface" then means on that well's minimum (a precession, maybe
+    not the one of lowest energy).  The default is the global well.  Every well is listed by
+    :func:`ttlib.atlas.local_minima`.
+
     Parameters
     ----------
     top : TippeTop
         The top's parameters.
     D, lam, E : array_like
         Routh's and Jellett's integrals [kg m²/s] and the energy [J], broadcast together.
+    theta0 : array_like, optional
+        A latitude [rad] inside the allowed band of the motion meant, broadcast with the
+        triples (default: the band of the global minimum of V).
     rtol : float
         Relative tolerance for "on the minimal surface" and "φ̇ vanishes at a turning point".
 
@@ -153,7 +163,8 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
     Raises
     ------
     ValueError
-        If a triple lies below the minimal surface (no motion has it).
+        If a triple lies below the minimal surface (no motion has it), or ``theta0`` is
+        not in an allowed band (V > E there, or at a pole).
 
     Examples
     --------
@@ -169,11 +180,37 @@ def classify(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike, *,
     E_min, th_min = (np.atleast_1d(x) for x in minimal_surface(top, D, lam))
     scale = np.maximum(np.abs(E_min), top.mgR)
     below = E < E_min - rtol * scale
+    if theta0 is not None and not np.any(below):
+        t0 = np.broadcast_to(check_finite("theta0", theta0), shape).ravel()
+        E_min, th_min = _well_of(top, D, lam, E, t0, rtol)
     if np.any(below):
         i = np.flatnonzero(np.atleast_1d(below))[0]
         raise ValueError(f"no motion has these integrals: E = {np.atleast_1d(E)[i]:.12g} J is below the "
                          f"minimal surface, E_min = {np.atleast_1d(E_min)[i]:.12g} J")
     return _classify(top, D, lam, E, E_min, th_min, rtol, shape)
+
+
+def _well_of(top, D, lam, E, theta0, rtol):
+    """The minimum (E, θ) of the well of V whose band at energy E contains θ0, for each triple."""
+    E_w = np.empty(D.size)
+    th_w = np.empty(D.size)
+    for i in range(D.size):
+        t0 = float(theta0[i])
+        if not 0.0 < t0 < np.pi:
+            raise ValueError(f"theta0 must lie strictly between 0 and pi, got {t0!r}")
+        scale = max(abs(float(E[i])), top.mgR)
+        if float(P.V_theta(top, t0, D[i], lam[i])) > E[i] + rtol * scale:
+            raise ValueError(f"theta0 = {t0!r} is not in an allowed band: V(theta0) > E")
+        best = None
+        for Em, thm in local_minima(top, float(D[i]), float(lam[i])):
+            path = np.linspace(t0, thm, 401)
+            if Em <= E[i] + rtol * scale and np.all(P.V_theta(top, path, D[i], lam[i]) <= E[i] + rtol * scale):
+                if best is None or Em < best[0]:
+                    best = (Em, thm)
+        if best is None:                 # θ0 within rounding of a minimum
+            raise ValueError(f"no well of V below E contains theta0 = {t0!r}")
+        E_w[i], th_w[i] = best
+    return E_w, th_w
 
 
 def _classify(top, D, lam, E, E_min, th_min, rtol, shape):

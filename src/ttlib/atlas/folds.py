@@ -249,7 +249,8 @@ def maxwell_threshold(top: "TippeTop", pole: int, lam_c: float, n: int = 241) ->
     pole is a local minimum.  If another well is lower there (a folded surface), the vertical
     rotation joins the minimal surface only where both wells have equal energy (a Maxwell
     point): the last root of :math:`V(\text{pole}) - \min_{\text{other wells}} V` on the line
-    :math:`D = r_\pm\lambda`, bracketed on ``n`` geometric values of λ from
+    :math:`D = r_\pm\lambda`, bracketed by comparing V(pole) with :func:`ttlib.atlas.minimal_surface`
+    on ``n`` geometric values of λ from
     :math:`\lambda_c(1 + 10^{-6})` to :math:`10^4\lambda_c` and refined by ``brentq``.
     ``lam_c`` itself if the pole is the global minimum on all of them; ``inf`` if it is not at
     the largest (the other well stays lower as λ → ∞).
@@ -270,7 +271,7 @@ def maxwell_threshold(top: "TippeTop", pole: int, lam_c: float, n: int = 241) ->
     """
     from scipy.optimize import brentq
 
-    from .surface import local_minima
+    from .surface import local_minima, minimal_surface
 
     if not (np.isfinite(lam_c) and lam_c > 0):
         raise ValueError(f"lam_c must be positive and finite, got {lam_c!r}")
@@ -284,11 +285,12 @@ def maxwell_threshold(top: "TippeTop", pole: int, lam_c: float, n: int = 241) ->
         return (E_pole - min(others)) / scale if others else -1.0
 
     lams = lam_c * (1.0 + np.geomspace(1e-6, 1e4, int(n)))
-    g = np.array([gap(x) for x in lams])
-    above = np.flatnonzero(g > 1e-12)
-    if above.size == 0:
+    E_min, _ = minimal_surface(top, r * lams, lams)
+    E_pole = P.V_theta(top, np.full(lams.shape, th_pole), r * lams, lams)
+    off = np.flatnonzero(E_pole > E_min + 1e-12 * (top.mgR + np.abs(E_min)))
+    if off.size == 0:
         return float(lam_c)
-    j = above[-1]
+    j = off[-1]
     if j == lams.size - 1:
         return float("inf")
     return float(brentq(gap, lams[j], lams[j + 1], xtol=1e-15 * lams[j], rtol=1e-14))

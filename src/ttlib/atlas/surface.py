@@ -189,8 +189,12 @@ def minimal_surface(top: "TippeTop", D: ArrayLike, lam: ArrayLike) -> tuple[NDAr
 def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, float]]:
     r"""Every local minimum of V(cos θ, D, λ) over θ, as (E, θ) pairs sorted by θ.
 
-    Where V has two wells, the lower one is on the minimal surface and the
-    other is a second branch of precessions with the same (D, λ).
+    This is the way to see every well of V: where the minimal surface folds
+    (:mod:`ttlib.atlas.folds`), V has two wells for some (D, λ); the lower one is on the
+    minimal surface (:func:`minimal_surface` returns only it) and the other is a second branch
+    of precessions with the same (D, λ), and every E above both minima belongs to two motions
+    (pick one with ``theta0`` in :func:`ttlib.atlas.classify` or
+    :func:`ttlib.separation.turning_points`).
 
     Parameters
     ----------
@@ -242,7 +246,12 @@ def local_minima(top: "TippeTop", D: float, lam: float) -> list[tuple[float, flo
     merged: list[tuple[float, float]] = []
     scale = top.mgR + max((abs(E) for E, _ in out), default=0.0)
     for E, th in out:
-        if merged and (abs(th - merged[-1][1]) < 1e-6 or abs(E - merged[-1][0]) <= 1e-13 * scale):
+        # equal energies are one well only if no barrier separates them (two wells of equal depth,
+        # at a Maxwell point of a folded surface, stay two)
+        if merged and (abs(th - merged[-1][1]) < 1e-6 or (
+                abs(E - merged[-1][0]) <= 1e-13 * scale
+                and np.max(P.V_theta(top, np.linspace(merged[-1][1], th, 65), D, lam))
+                <= max(E, merged[-1][0]) + 1e-13 * scale)):
             if E < merged[-1][0]:
                 merged[-1] = (E, th)
             continue
