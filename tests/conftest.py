@@ -17,13 +17,36 @@ SLOW_PHASES = (Phase.explicit, Phase.reuse, Phase.generate)
 
 @st.composite
 def tops(draw, alpha_max: float = 0.95) -> TippeTop:
-    """A random tippe top: a few grams to half a kilogram, millimetres to decimetres."""
+    """A random tippe top: a few grams to half a kilogram, millimetres to decimetres.
+
+    The box 0.05 <= alpha <= alpha_max, 0.2 <= I3/(m R^2) <= 0.7, 0.55 <= gamma <= 1.6: every
+    top in it has an unfolded minimal surface (gamma < fold_gamma(alpha, k) and alpha < 1 + k,
+    ttlib.atlas.folds; checked in tests/test_folds.py).  Properties that hold only for unfolded
+    surfaces, or that integrate motions (a cost that grows with gamma and the spin), draw from
+    it and say so; :func:`any_tops` draws from every admissible top.
+    """
     m = draw(st.floats(0.005, 0.5))
     R = draw(st.floats(0.005, 0.1))
     alpha = draw(st.floats(0.05, alpha_max))
     k3 = draw(st.floats(0.2, 0.7))          # I3 = k3 m R^2
     gamma = draw(st.floats(0.55, 1.6))      # I1 = gamma I3 (>= I3/2)
     I3 = k3 * m * R**2
+    return TippeTop(m=m, R=R, alpha=alpha, I1=gamma * I3, I3=I3)
+
+
+@st.composite
+def any_tops(draw) -> TippeTop:
+    """A top from the whole space TippeTop accepts: alpha > 0, gamma = I1/I3 >= 1/2, any k = I3/(m R^2).
+
+    Log-uniform over 0.02 <= alpha <= 5, 0.02 <= k <= 5, 1/2 <= gamma <= 50 (folded surfaces
+    included, see ttlib.atlas.folds); m, R as in :func:`tops`.
+    """
+    m = draw(st.floats(0.005, 0.5))
+    R = draw(st.floats(0.005, 0.1))
+    alpha = float(np.exp(draw(st.floats(np.log(0.02), np.log(5.0)))))
+    k = float(np.exp(draw(st.floats(np.log(0.02), np.log(5.0)))))
+    gamma = float(np.exp(draw(st.floats(np.log(0.5), np.log(50.0)))))
+    I3 = k * m * R**2
     return TippeTop(m=m, R=R, alpha=alpha, I1=gamma * I3, I3=I3)
 
 

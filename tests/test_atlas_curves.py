@@ -14,7 +14,7 @@ from ttlib import atlas as A
 from ttlib import gallery as G
 from ttlib import separation as S
 
-from conftest import SLOW_PHASES, tops
+from conftest import SLOW_PHASES, any_tops, tops
 from test_atlas import _V_mp
 
 
@@ -44,11 +44,17 @@ def test_pole_curvature_against_high_precision(pole, lam):
 
 
 @settings(max_examples=15)
-@given(tops())
+@given(any_tops())
 def test_pole_thresholds(top):
-    """theta = 0 is a minimum of V for every spin; theta = pi only above a finite |lambda_c|."""
-    assert A.pole_threshold(top, 1) == 0.0
-    lc = A.pole_threshold(top, -1)
+    """theta = 0 is a minimum of V for every spin; theta = pi only above a finite |lambda_c|
+    (the local threshold; on every admissible top; at alpha = 1 the upright rotation has lam = 0 and
+    no threshold in lam)."""
+    if top.alpha == 1.0:
+        with pytest.raises(ValueError, match="alpha = 1"):
+            A.pole_threshold(top, 1)
+    else:
+        assert A.pole_threshold(top, 1) == 0.0
+    lc = A.pole_local_threshold(top, -1)
     assert 0.0 < lc < np.inf
     assert abs(A.pole_curvature(top, -1, lc)) <= 1e-9 * top.alpha * top.mgR
     assert A.pole_curvature(top, -1, 0.99 * lc) < 0 < A.pole_curvature(top, -1, 1.01 * lc)
@@ -113,19 +119,27 @@ def test_a_state_at_rest_in_phi_is_a_cusp(top, theta, omega3):
 
 
 @settings(max_examples=20)
-@given(top=tops(), angle=st.floats(0, np.pi), size=st.floats(0.02, 30))
+@given(top=any_tops(), angle=st.floats(0, np.pi), size=st.floats(0.02, 30))
 def test_cusps_sit_on_the_lower_turning_circle(top, angle, size):
-    """Computed claim (against the paper's f)(ii): for the rolling top dV/dtheta > 0 at every cusp
-    latitude, so cusps are always at theta2, and no precession has phi_dot = 0 (E_c > E_min)."""
+    """Proved (book/09_folds.ipynb; against the paper's f)(ii)): dV/dtheta = mgR alpha sin(theta) > 0 at
+    every cusp latitude, so cusps are always at theta2 of their well, and no precession has
+    phi_dot = 0 (E_c > E_min).  "at" compares with the global well, so it is checked where V has one
+    well (on a folded surface a cusp latitude of the other well lies above the global minimum)."""
     s = np.sqrt(top.I3 * top.mgR) * size
     D, lam = s * np.cos(angle), s * np.sin(angle)
     cs = A.cusp_surface(top, D, lam)
     if not cs.exists:
-        h1, h2 = A.h_ratio(top, 1.0), A.h_ratio(top, -1.0)
-        assert D == 0 or not (h1 <= -lam / D <= h2)
+        h = A.h_ratio(top, np.linspace(-1, 1, 20001))
+        assert D == 0 or not (h.min() <= -lam / D <= h.max())
         return
-    assert A.dV_dtheta(top, cs.theta, D, lam) > 0
-    assert cs.at == "theta2"
+    for th in cs.thetas[np.isfinite(cs.thetas)]:
+        if th in (0.0, np.pi):        # phi_dot = 0 at a pole: the line D = r lam (alpha = 1, lam = 0 at theta = 0)
+            continue
+        assert A.dV_dtheta(top, th, D, lam) > 0
+    if cs.theta in (0.0, np.pi):      # a vertical rotation, on the surface
+        return
+    if len(A.local_minima(top, D, lam)) == 1:
+        assert cs.at == "theta2"
     assert cs.E > A.minimal_surface(top, D, lam)[0]
 
 
@@ -141,8 +155,9 @@ def test_cusp_surface_outside_the_sector_and_on_the_axes():
 @settings(max_examples=10)
 @given(tops())
 def test_V_has_a_single_well(top):
-    """Computed claim: no second well of V (no fold of the minimal surface), for random tops and
-    integrals, including directions a hair away from the vertical-rotation lines."""
+    """Sampled claim, restricted to the box of tops() (unfolded: tests/test_folds.py proves the
+    folds outside it): no second well of V, for random integrals, including directions a hair
+    away from the vertical-rotation lines."""
     rng = np.random.default_rng(0)
     s = np.sqrt(top.I3 * top.mgR) * np.exp(rng.uniform(np.log(0.01), np.log(50), 300))
     a = rng.uniform(0, np.pi, 300)
@@ -344,10 +359,10 @@ def test_classification_against_simulated_phi_dot(data):
 
 
 @settings(max_examples=15)
-@given(tops())
+@given(any_tops())
 def test_pole_threshold_equals_the_closed_form_of_the_stability_analysis(top):
     """Two independent routes to the inverted spin's threshold: the curvature of V at the pole
     (Richardson, numerically) and the sympy closed form of ttlib.stability (linearisation)."""
     from ttlib import stability
-    w_c = abs(A.vertical_rotations(top, -1, A.pole_threshold(top, -1)).omega3)
+    w_c = abs(A.vertical_rotations(top, -1, A.pole_local_threshold(top, -1)).omega3)
     assert w_c == pytest.approx(stability.vertical_spin_threshold(top, -1), rel=1e-8)

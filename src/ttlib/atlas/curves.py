@@ -112,6 +112,11 @@ def pole_local_threshold(top: "TippeTop", pole: int) -> float:
     float
         :math:`\lambda_c` [kg m²/s].
 
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not ±1, or α = 1 at θ = 0 (the rotation there has λ = 0: no ratio line).
+
     Examples
     --------
     >>> from ttlib import DEFAULT_TOP as top
@@ -119,6 +124,8 @@ def pole_local_threshold(top: "TippeTop", pole: int) -> float:
     >>> bool(abs(pole_curvature(top, -1, lc)) < 1e-9 * top.mgR)   # V'' changes sign there
     True
     """
+    if not np.isfinite(P.vertical_ratio(top, pole)):
+        raise ValueError("alpha = 1: the vertical rotation at theta = 0 has lam = 0; no ratio line")
     K = pole_coefficient(top, pole)
     grav = pole * top.alpha * top.mgR
     if grav >= 0 and K >= 0:
