@@ -13,6 +13,7 @@ parts:
       - file: book/06_atlas
       - file: book/07_rolling_feasibility
       - file: book/08_inversion
+      - file: book/09_folds
   - caption: Back matter
     chapters:
       - file: book/appendix_errata
