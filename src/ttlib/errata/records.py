@@ -189,7 +189,9 @@ LAGR = "from the Lagrangian with sympy, exact at 6 random rational states"
 SLIDE = ("exact rational arithmetic with random sliding data (v_A, F) at 6 states, "
          "using the equations of motion (TTnewtondyn)")
 NUM = ("double-precision numerics with ttlib.atlas (minimal surface, classification) for the "
-       "default top and three other tops")
+       "default top and three other tops, (alpha, I3/(m R^2), gamma) = (0.1, 0.667, 0.95), (0.5, 0.333, 1.2), "
+       "(0.8, 0.5, 0.6): the verdict holds on these sampled tops, all with an unfolded minimal surface "
+       "(book chapter 9)")
 NUM_SIM = NUM + ", and rolling simulations (DOP853 at 1e-13)"
 
 
@@ -432,14 +434,20 @@ ERRATA: tuple[Erratum, ...] = (
             "wrong", EXACT_SQRT, check_list_f_hprime, note="The monotonicity argument is unaffected."),
     Erratum("list-f-hzero", S4, "list f)", "general nutation", "h' has no zero in (-1, 1)",
             r"\frac{dh}{dz} = 0\Rightarrow z = \frac1\alpha + \frac{1}{\alpha\beta} > 1",
-            None, "claim holds", POLY, check_list_f_hzero),
+            None, "claim holds", POLY, check_list_f_hzero,
+            note="Holds exactly when alpha < 1 + I3/(mR^2) (so for every tippe top, alpha < 1): the zero is "
+                 "z* = (1 + I3/(mR^2))/alpha. For alpha > 1 + I3/(mR^2) (a top on a rounded peg) h has a minimum "
+                 "in (-1, 1), a ray can have two cusp latitudes, and the minimal surface folds (book chapter 9)."),
     Erratum("list-f-ii-cusps", S4, "list f) (ii)", "cusps", "the latitude of the cusps",
             r"\frac{\lambda}{D} + \frac{\alpha-\cos\theta}{\sqrt{d(\theta)}} = 0\ \text{for}\ \theta = \theta_1\ \text{(cusps at}\ \theta_1)",
             r"\frac{\lambda}{D} + \frac{\alpha-\cos\theta}{\sqrt{d(\theta)}} = 0\ \text{for}\ \theta = \theta_2\ \text{(cusps at}\ \theta_2)",
             "claim fails", EXACT_SQRT, check_list_f_cusps,
             note="theta_1 <= theta_2. Unlike the standing Lagrange top, whose cusps lie on the upper circle, the "
-                 "rolling top's lie on the lower circle theta_2, where its centre of mass is highest. Checked at "
-                 "the sampled states (not proved for all parameters); ttlib.atlas.cusp_surface agrees."),
+                 "rolling top's lie on the lower circle theta_2, where its centre of mass is highest. Proved for "
+                 "every top (book chapter 9): at theta_dot = phi_dot = 0 equation (2.2) gives theta_ddot = "
+                 "-mgR alpha sin(theta)/(I1 + mR^2((alpha - cos theta)^2 + sin^2 theta)) < 0, so the cusp is a "
+                 "maximum of theta; the same argument gives dV/dtheta = mgR alpha sin(theta) > 0 there, so no "
+                 "precession has phi_dot = 0. The sampled states agree."),
     Erratum("list-f-iii-sign", S4, "list f) (iii)", "loops", "sign of phi_dot at the turning latitudes",
             r"\dot\varphi > 0\ \text{at}\ \theta_2,\ \dot\varphi < 0\ \text{at}\ \theta_1",
             r"\operatorname{sign}(D)\,\dot\varphi > 0\ \text{at}\ \theta_2,\ \operatorname{sign}(D)\,\dot\varphi < 0\ \text{at}\ \theta_1",
@@ -463,7 +471,10 @@ ERRATA: tuple[Erratum, ...] = (
             "claim fails", NUM, check_atlas_lines_e_h,
             note="A slower inverted spin is a maximum of V on its line: its energy V(pi) lies above the "
                  "minimal surface, and its triple is shared with the nutation that approaches theta = pi "
-                 "asymptotically (book chapter 6; the threshold is derived in chapter 7)."),
+                 "asymptotically (book chapter 6; the threshold is derived in chapter 7). The corrected "
+                 "threshold holds for tops whose minimal surface does not fold at theta = pi (gamma < "
+                 "fold_gamma(alpha, I3/(mR^2)), every tippe top that can invert); for folded tops the inverted "
+                 "spin joins the surface only at the Maxwell point lambda_M > lambda_c (book chapter 9)."),
     Erratum("atlas-above", S4, "Fig. 3 discussion", "above the surface",
             "generic points above the minimal surface are nutations a, b, c",
             r"E > E_{\min}(D, \lambda),\ (D, \lambda)\ \text{generic}:\ \text{waves, cusps or loops}",

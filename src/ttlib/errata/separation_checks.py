@@ -485,7 +485,8 @@ def check_list_f_hzero():
     for c in contexts():
         root = sp.solve(1 + c.beta - c.beta * c.alpha * _z, _z)[0]
         ok &= root == 1 / c.alpha + 1 / (c.alpha * c.beta) and root > 1
-    return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1")
+    return claim(ok, None, len(contexts()), "the zero of 1 + beta - beta alpha z is 1/alpha + 1/(alpha beta) > 1 "
+                 "at the sampled parameters (alpha < 1); in general > 1 iff alpha < 1 + 1/beta")
 
 
 def check_list_f_cusps():
