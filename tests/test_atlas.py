@@ -9,7 +9,7 @@ from ttlib import atlas as A
 from ttlib import separation as S
 from ttlib import special as SP
 
-from conftest import euler_states, tops
+from conftest import any_tops, euler_states
 
 
 def _V_mp(top, th, D, lam):
@@ -61,7 +61,7 @@ def test_minimal_surface_against_high_precision(D, lam):
 @given(st.data())
 def test_minimal_surface_matches_the_other_minimiser(data):
     """Two independent minimisers (atlas: grid + Newton; separation: grid + Chandrupatla) agree."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, _ = top.integrals(y[0], y[3], y[4], y[5])
     E1, _ = A.minimal_surface(top, D, lam)

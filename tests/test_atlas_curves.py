@@ -98,24 +98,32 @@ def test_h_ratio_is_decreasing_with_the_corrected_derivative():
 
 
 @settings(max_examples=15, phases=SLOW_PHASES)
-@given(top=tops(), theta=st.floats(0.2, 2.9), omega3=st.floats(-60, 60).filter(lambda w: abs(w) > 5))
+@given(top=any_tops(), theta=st.floats(0.2, 2.9), omega3=st.floats(-60, 60).filter(lambda w: abs(w) > 5))
 def test_a_state_at_rest_in_phi_is_a_cusp(top, theta, omega3):
     """theta_dot = phi_dot = 0 with a spin is a cusp point by definition: the cusp surface
-    passes through its integrals, at its latitude, and classify says cusps there."""
+    passes through its integrals, at its latitude, and classify (in the state's own well, theta0)
+    says cusps there, at theta2.  Above the cusp energy loops: checked where V has one well and one
+    cusp latitude (on a folded surface the band can grow into the other well)."""
     D, lam, E = top.integrals(theta, 0.0, 0.0, omega3)
     cs = A.cusp_surface(top, D, lam)
     assert cs.exists
-    assert abs(cs.theta - theta) <= 1e-9
-    assert abs(cs.E - E) <= 1e-12 * max(abs(E), top.mgR)
-    c = A.classify(top, D, lam, E)
+    j = int(np.nanargmin(np.abs(cs.thetas - theta)))
+    assert abs(cs.thetas[j] - theta) <= 1e-9
+    assert abs(cs.energies[j] - E) <= 1e-12 * max(abs(E), top.mgR)
+    c = A.classify(top, D, lam, E, theta0=theta)
     assert c.kind[()] == "cusps"
-    assert c.at[()] == cs.at
+    assert c.at[()] == "theta2"
     # below the cusp energy waves, above it loops
-    E_min, _ = A.minimal_surface(top, D, lam)
-    assert E_min < E
-    gap = E - E_min
-    assert A.classify(top, D, lam, E - 0.2 * gap).kind[()] == "waves"
-    assert A.classify(top, D, lam, E + 0.2 * gap).kind[()] == "loops"
+    wells = A.local_minima(top, D, lam)
+    E_well, th_well = min((Em, tm) for Em, tm in wells if c.theta1 <= tm <= c.theta2)
+    assert E_well < E
+    gap = E - E_well
+    # waves below: unless a second cusp latitude (alpha > 1 + k) has a lower cusp energy, when the
+    # band below E already holds it and the motion loops (a finding of the folds chapter)
+    if np.all(cs.energies[np.isfinite(cs.energies)] >= E - 1e-12 * max(abs(E), top.mgR)):
+        assert A.classify(top, D, lam, E - 0.2 * gap, theta0=th_well).kind[()] == "waves"
+    if len(wells) == 1 and np.isfinite(cs.thetas).sum() == 1:
+        assert A.classify(top, D, lam, E + 0.2 * gap).kind[()] == "loops"
 
 
 @settings(max_examples=20)
@@ -330,15 +338,15 @@ def test_d2V_dz2_against_high_precision():
 @settings(max_examples=20, phases=SLOW_PHASES)
 @given(data=st.data())
 def test_classification_against_simulated_phi_dot(data):
-    """Random tops and states: the simulated phi_dot over one nutation period behaves as classified,
-    and theta stays in the classified band."""
-    top = data.draw(tops())
+    """Random tops (every admissible top) and states: the simulated phi_dot over one nutation period
+    behaves as classified (in the state's own well, theta0), and theta stays in the classified band."""
+    top = data.draw(any_tops())
     w0 = np.sqrt(top.g / top.R)
     theta = data.draw(st.floats(0.3, 2.8))
     y0 = np.array([theta, 0.0, 0.0, data.draw(st.floats(-1, 1)) * w0,
                    data.draw(st.floats(-3, 3)) * w0, data.draw(st.floats(-8, 8)) * w0])
     D, lam, E = top.integrals(y0[0], y0[3], y0[4], y0[5])
-    c = A.classify(top, D, lam, E)
+    c = A.classify(top, D, lam, E, theta0=theta)
     kind = c.kind[()]
     if kind in ("precession", "vertical rotation", "through a pole", "planar"):
         return                     # measure-zero cases, tested separately

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 
-from conftest import SLOW_PHASES, euler_states, tops
+from conftest import SLOW_PHASES, any_tops, euler_states
 from ttlib import DEFAULT_TOP
 from ttlib import atlas, friction as F, separation as S, special, stability
 
@@ -24,7 +24,7 @@ def _triple(top, y):
 @given(st.data())
 def test_force_on_motion_equals_simulated_force(data):
     """F_n and |F_t| as functions of (theta, sign theta_dot) equal the force along a simulation."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y0 = data.draw(euler_states(top))
     D, lam, E = _triple(top, y0)
     T = 20 * np.sqrt(top.R / top.g)
@@ -39,7 +39,7 @@ def test_force_on_motion_equals_simulated_force(data):
 @given(st.data())
 def test_normal_force_from_separation(data):
     """The vector-equation normal force equals m g + m z_cm'' from the separation equation."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y0 = data.draw(euler_states(top))
     D, lam, E = _triple(top, y0)
     th1, th2 = S.turning_points(top, D, lam, E, theta0=y0[0])
@@ -162,7 +162,7 @@ def test_errors():
 
 
 @settings(max_examples=15)
-@given(tops(), st.floats(0.2, np.pi - 0.2), st.floats(0.3, 5.0), st.sampled_from([1, -1]))
+@given(any_tops(), st.floats(0.2, np.pi - 0.2), st.floats(0.3, 5.0), st.sampled_from([1, -1]))
 def test_precession_closed_form_random_tops(top, theta0, k, sign):
     """A precession that is the minimum of its V: F_n = m g and mu_need from the closed form."""
     phid = sign * k * np.sqrt(top.g / top.R)

@@ -9,7 +9,7 @@ from ttlib import separation as S
 from ttlib import symbolic as SY
 from ttlib.simulation import axis_turning_times
 
-from conftest import SLOW_PHASES, euler_states, tops
+from conftest import SLOW_PHASES, any_tops, euler_states
 
 
 def _lambdified(top):
@@ -29,7 +29,7 @@ def test_papers_separation_equation_is_correct_as_printed():
 @settings(max_examples=10)
 @given(st.data())
 def test_numeric_g_and_V_match_the_symbolic_derivation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     g_sym, V_sym = _lambdified(top)
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
@@ -41,7 +41,7 @@ def test_numeric_g_and_V_match_the_symbolic_derivation(data):
 @given(st.data())
 def test_energy_separates(data):
     """E = g(cos theta) theta_dot^2 + V(cos theta, D, lambda) at every state."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     assert np.isclose(top.g_coeff(np.cos(y[0])) * y[3] ** 2 + S.V_theta(top, y[0], D, lam), E, rtol=1e-11)
@@ -49,7 +49,7 @@ def test_energy_separates(data):
 
 @given(st.data())
 def test_quadratic_form(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, _ = top.integrals(y[0], y[3], y[4], y[5])
     z = np.cos(y[0])
@@ -98,7 +98,7 @@ def test_V_input_errors():
 @settings(max_examples=15)
 @given(st.data())
 def test_turning_points_bracket_the_motion_and_solve_V_equals_E(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.1))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     th1, th2 = top.turning_points(D, lam, E, theta0=y[0])
@@ -113,7 +113,7 @@ def test_turning_points_bracket_the_motion_and_solve_V_equals_E(data):
 @settings(max_examples=6, phases=SLOW_PHASES)
 @given(st.data())
 def test_turning_points_are_the_extremes_of_a_simulation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.2))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     th1, th2 = top.turning_points(D, lam, E, theta0=y[0])
@@ -154,7 +154,7 @@ def test_vectorised_turning_points_match_scalar_calls():
 @settings(max_examples=8, phases=SLOW_PHASES)
 @given(st.data())
 def test_nutation_period_matches_the_simulation_to_1e_10(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.2))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     th1, th2 = top.turning_points(D, lam, E, theta0=y[0])
@@ -181,7 +181,7 @@ def test_precession_per_period_matches_the_simulation():
 @settings(max_examples=6, phases=SLOW_PHASES)
 @given(st.data())
 def test_motion_from_integrals_matches_the_simulation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.3))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     th1, th2 = top.turning_points(D, lam, E, theta0=y[0])
@@ -199,7 +199,7 @@ def test_motion_from_integrals_matches_the_simulation(data):
 
 @given(st.data())
 def test_state_from_integrals_round_trip(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.1))
     D, lam, E = top.integrals(y[0], y[3], y[4], y[5])
     sign = 1 if y[3] >= 0 else -1
