@@ -50,7 +50,10 @@ def test_pole_series_against_40_digit_taylor(p):
     w = A.pole_series(*p, order=4)
     for j in range(3):
         assert float(w[j]) == pytest.approx(float(ref[j]), rel=1e-9, abs=1e-12 * float(ref[0]))
-    assert float(w[0]) == pytest.approx(1 / (2 * p[1] * (1 + p[0]) ** 2), rel=1e-13)
+    al, k, ga = p
+    assert float(w[0]) == pytest.approx(1 / (2 * k * (1 + al) ** 2), rel=1e-13)
+    assert float(w[1]) == pytest.approx((k + 1 + al) ** 2 / (4 * k**2 * (1 + al) ** 2 * (ga * k + (1 + al) ** 2)),
+                                        rel=1e-11)
 
 
 @settings(max_examples=15)

@@ -518,9 +518,11 @@ def dV_dtheta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -
 def h_ratio(top: "TippeTop", z: ArrayLike) -> NDArray:
     r""":math:`h(z) = (\alpha - z)/\sqrt{d(z)}` (dimensionless), so that :math:`I_1\dot\varphi\sin^2\theta = \lambda + h D`.
 
-    Strictly decreasing on [−1, 1]:
-    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2} < 0` (the paper prints it
-    without the minus sign).
+    :math:`h'(z) = -\gamma(1 + \beta - \alpha\beta z)/d^{3/2}` (the paper prints it
+    without the minus sign), which vanishes only at :math:`z^* = (1 + 1/\beta)/\alpha`.  So h is
+    strictly decreasing on [−1, 1] iff :math:`\alpha \le 1 + I_3/(mR^2)` (every tippe top,
+    α < 1); for larger α it has a minimum at :math:`z^*` and a ray can have two latitudes with
+    φ̇ = 0 (:func:`ttlib.atlas.folds.h_turning_point`).
 
     Parameters
     ----------

@@ -16,6 +16,12 @@ the planar-pendulum point D = λ = 0.  Above it, the **cusp surface**
 :math:`E_c(D, \lambda)` (:func:`cusp_surface`) separates waves (below) from
 loops (above).
 
+For some tops V has two wells for some (D, λ) and the minimal surface **folds**
+(:mod:`ttlib.atlas.folds`: :func:`fold_gamma`, :func:`h_turning_point`, :func:`is_folded`): every
+well is listed by :func:`local_minima`, :func:`classify` takes ``theta0`` to pick one, and
+:func:`pole_threshold`, ``vertical_rotations(...).on_surface`` and :func:`special_curves` follow
+the global minimum.
+
 The minimal surface is computed without a general-purpose minimiser: V is a
 quadratic form in (λ, D) whose coefficients depend on θ only
 (:func:`ttlib.separation.V_coefficients`), so V on a fixed θ grid costs three

@@ -85,8 +85,11 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
     :math:`1/(mR^2)`; Q is analytic in t there (N ∝ t), and the coefficients are computed by
     Cauchy's integral on the circle :math:`|t| = 0.05` (a discrete Fourier transform of
     :data:`CAUCHY_POINTS` values; relative error ~1e-13, checked against 40-digit mpmath in
-    the tests).  :math:`w_0 = 1/(2k(1+\alpha)^2)` (the spin energy :math:`D^2/(2I_3 d(-1))` with
-    :math:`D = r_-\lambda`), :math:`w_1 > 0` (found on the whole scanned range), so the
+    the tests).  In closed form :math:`w_0 = 1/(2k(1+\alpha)^2)` (the spin energy
+    :math:`D^2/(2I_3 d(-1))` with :math:`D = r_-\lambda`) and
+    :math:`w_1 = (k + 1 + \alpha)^2/\bigl(4k^2(1+\alpha)^2(\gamma k + (1+\alpha)^2)\bigr) > 0` (the
+    linearised threshold of :func:`ttlib.stability.vertical_spin_threshold` with
+    :math:`\lambda = -(1+\alpha)I_3\omega_3`), and the
     inverted spin is a local minimum for :math:`\lambda^2 > \alpha mgR\,mR^2/w_1`.
 
     Parameters
