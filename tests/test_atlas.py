@@ -11,7 +11,7 @@ from ttlib import simulation
 from ttlib import special as SP
 from ttlib.integrals import integrals
 
-from conftest import euler_states, tops
+from conftest import any_tops, euler_states
 
 
 def _V_mp(top, th, D, lam):
@@ -63,7 +63,7 @@ def test_minimal_surface_against_high_precision(D, lam):
 @given(st.data())
 def test_minimal_surface_matches_the_other_minimiser(data):
     """Two independent minimisers (atlas: grid + Newton; separation: grid + Chandrupatla) agree."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, _ = integrals(top, y[0], y[3], y[4], y[5])
     E1, _ = A.minimal_surface(top, D, lam)

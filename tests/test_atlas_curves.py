@@ -16,7 +16,7 @@ from ttlib import separation as S
 from ttlib import simulation
 from ttlib.integrals import integrals
 
-from conftest import SLOW_PHASES, tops
+from conftest import SLOW_PHASES, any_tops, tops
 from test_atlas import _V_mp
 
 
@@ -46,11 +46,17 @@ def test_pole_curvature_against_high_precision(pole, lam):
 
 
 @settings(max_examples=15)
-@given(tops())
+@given(any_tops())
 def test_pole_thresholds(top):
-    """theta = 0 is a minimum of V for every spin; theta = pi only above a finite |lambda_c|."""
-    assert A.pole_threshold(top, 1) == 0.0
-    lc = A.pole_threshold(top, -1)
+    """theta = 0 is a minimum of V for every spin; theta = pi only above a finite |lambda_c|
+    (the local threshold; on every admissible top; at alpha = 1 the upright rotation has lam = 0 and
+    no threshold in lam)."""
+    if top.alpha == 1.0:
+        with pytest.raises(ValueError, match="alpha = 1"):
+            A.pole_threshold(top, 1)
+    else:
+        assert A.pole_threshold(top, 1) == 0.0
+    lc = A.pole_local_threshold(top, -1)
     assert 0.0 < lc < np.inf
     assert abs(A.pole_curvature(top, -1, lc)) <= 1e-9 * top.alpha * top.mgR
     assert A.pole_curvature(top, -1, 0.99 * lc) < 0 < A.pole_curvature(top, -1, 1.01 * lc)
@@ -94,40 +100,56 @@ def test_h_ratio_is_decreasing_with_the_corrected_derivative():
 
 
 @settings(max_examples=15, phases=SLOW_PHASES)
-@given(top=tops(), theta=st.floats(0.2, 2.9), omega3=st.floats(-60, 60).filter(lambda w: abs(w) > 5))
+@given(top=any_tops(), theta=st.floats(0.2, 2.9), omega3=st.floats(-60, 60).filter(lambda w: abs(w) > 5))
 def test_a_state_at_rest_in_phi_is_a_cusp(top, theta, omega3):
     """theta_dot = phi_dot = 0 with a spin is a cusp point by definition: the cusp surface
-    passes through its integrals, at its latitude, and classify says cusps there."""
+    passes through its integrals, at its latitude, and classify (in the state's own well, theta0)
+    says cusps there, at theta2.  Above the cusp energy loops: checked where V has one well and one
+    cusp latitude (on a folded surface the band can grow into the other well)."""
     D, lam, E = integrals(top, theta, 0.0, 0.0, omega3)
     cs = A.cusp_surface(top, D, lam)
     assert cs.exists
-    assert abs(cs.theta - theta) <= 1e-9
-    assert abs(cs.E - E) <= 1e-12 * max(abs(E), top.mgR)
-    c = A.classify(top, D, lam, E)
+    j = int(np.nanargmin(np.abs(cs.thetas - theta)))
+    assert abs(cs.thetas[j] - theta) <= 1e-9
+    assert abs(cs.energies[j] - E) <= 1e-12 * max(abs(E), top.mgR)
+    c = A.classify(top, D, lam, E, theta0=theta)
     assert c.kind[()] == "cusps"
-    assert c.at[()] == cs.at
+    assert c.at[()] == "theta2"
     # below the cusp energy waves, above it loops
-    E_min, _ = A.minimal_surface(top, D, lam)
-    assert E_min < E
-    gap = E - E_min
-    assert A.classify(top, D, lam, E - 0.2 * gap).kind[()] == "waves"
-    assert A.classify(top, D, lam, E + 0.2 * gap).kind[()] == "loops"
+    wells = A.local_minima(top, D, lam)
+    E_well, th_well = min((Em, tm) for Em, tm in wells if c.theta1 <= tm <= c.theta2)
+    assert E_well < E
+    gap = E - E_well
+    # waves below: unless a second cusp latitude (alpha > 1 + k) has a lower cusp energy, when the
+    # band below E already holds it and the motion loops (a finding of the folds chapter)
+    if np.all(cs.energies[np.isfinite(cs.energies)] >= E - 1e-12 * max(abs(E), top.mgR)):
+        assert A.classify(top, D, lam, E - 0.2 * gap, theta0=th_well).kind[()] == "waves"
+    if len(wells) == 1 and np.isfinite(cs.thetas).sum() == 1:
+        assert A.classify(top, D, lam, E + 0.2 * gap).kind[()] == "loops"
 
 
 @settings(max_examples=20)
-@given(top=tops(), angle=st.floats(0, np.pi), size=st.floats(0.02, 30))
+@given(top=any_tops(), angle=st.floats(0, np.pi), size=st.floats(0.02, 30))
 def test_cusps_sit_on_the_lower_turning_circle(top, angle, size):
-    """Computed claim (against the paper's f)(ii): for the rolling top dV/dtheta > 0 at every cusp
-    latitude, so cusps are always at theta2, and no precession has phi_dot = 0 (E_c > E_min)."""
+    """Proved (book/09_folds.ipynb; against the paper's f)(ii)): dV/dtheta = mgR alpha sin(theta) > 0 at
+    every cusp latitude, so cusps are always at theta2 of their well, and no precession has
+    phi_dot = 0 (E_c > E_min).  "at" compares with the global well, so it is checked where V has one
+    well (on a folded surface a cusp latitude of the other well lies above the global minimum)."""
     s = np.sqrt(top.I3 * top.mgR) * size
     D, lam = s * np.cos(angle), s * np.sin(angle)
     cs = A.cusp_surface(top, D, lam)
     if not cs.exists:
-        h1, h2 = A.h_ratio(top, 1.0), A.h_ratio(top, -1.0)
-        assert D == 0 or not (h1 <= -lam / D <= h2)
+        h = A.h_ratio(top, np.linspace(-1, 1, 20001))
+        assert D == 0 or not (h.min() <= -lam / D <= h.max())
         return
-    assert A.dV_dtheta(top, cs.theta, D, lam) > 0
-    assert cs.at == "theta2"
+    for th in cs.thetas[np.isfinite(cs.thetas)]:
+        if th in (0.0, np.pi):        # phi_dot = 0 at a pole: the line D = r lam (alpha = 1, lam = 0 at theta = 0)
+            continue
+        assert A.dV_dtheta(top, th, D, lam) > 0
+    if cs.theta in (0.0, np.pi):      # a vertical rotation, on the surface
+        return
+    if len(A.local_minima(top, D, lam)) == 1:
+        assert cs.at == "theta2"
     assert cs.E > A.minimal_surface(top, D, lam)[0]
 
 
@@ -143,8 +165,9 @@ def test_cusp_surface_outside_the_sector_and_on_the_axes():
 @settings(max_examples=10)
 @given(tops())
 def test_V_has_a_single_well(top):
-    """Computed claim: no second well of V (no fold of the minimal surface), for random tops and
-    integrals, including directions a hair away from the vertical-rotation lines."""
+    """Sampled claim, restricted to the box of tops() (unfolded: tests/test_folds.py proves the
+    folds outside it): no second well of V, for random integrals, including directions a hair
+    away from the vertical-rotation lines."""
     rng = np.random.default_rng(0)
     s = np.sqrt(top.I3 * top.mgR) * np.exp(rng.uniform(np.log(0.01), np.log(50), 300))
     a = rng.uniform(0, np.pi, 300)
@@ -317,15 +340,15 @@ def test_d2V_dz2_against_high_precision():
 @settings(max_examples=20, phases=SLOW_PHASES)
 @given(data=st.data())
 def test_classification_against_simulated_phi_dot(data):
-    """Random tops and states: the simulated phi_dot over one nutation period behaves as classified,
-    and theta stays in the classified band."""
-    top = data.draw(tops())
+    """Random tops (every admissible top) and states: the simulated phi_dot over one nutation period
+    behaves as classified (in the state's own well, theta0), and theta stays in the classified band."""
+    top = data.draw(any_tops())
     w0 = np.sqrt(top.g / top.R)
     theta = data.draw(st.floats(0.3, 2.8))
     y0 = np.array([theta, 0.0, 0.0, data.draw(st.floats(-1, 1)) * w0,
                    data.draw(st.floats(-3, 3)) * w0, data.draw(st.floats(-8, 8)) * w0])
     D, lam, E = integrals(top, y0[0], y0[3], y0[4], y0[5])
-    c = A.classify(top, D, lam, E)
+    c = A.classify(top, D, lam, E, theta0=theta)
     kind = c.kind[()]
     if kind in ("precession", "vertical rotation", "through a pole", "planar"):
         return                     # measure-zero cases, tested separately
@@ -346,10 +369,10 @@ def test_classification_against_simulated_phi_dot(data):
 
 
 @settings(max_examples=15)
-@given(tops())
+@given(any_tops())
 def test_pole_threshold_equals_the_closed_form_of_the_stability_analysis(top):
     """Two independent routes to the inverted spin's threshold: the curvature of V at the pole
     (Richardson, numerically) and the sympy closed form of ttlib.stability (linearisation)."""
     from ttlib import stability
-    w_c = abs(A.vertical_rotations(top, -1, A.pole_threshold(top, -1)).omega3)
+    w_c = abs(A.vertical_rotations(top, -1, A.pole_local_threshold(top, -1)).omega3)
     assert w_c == pytest.approx(stability.vertical_spin_threshold(top, -1), rel=1e-8)

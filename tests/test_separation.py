@@ -11,7 +11,7 @@ from ttlib import symbolic as SY
 from ttlib.integrals import integrals
 from ttlib.simulation import axis_turning_times
 
-from conftest import SLOW_PHASES, euler_states, tops
+from conftest import SLOW_PHASES, any_tops, euler_states
 
 
 def _lambdified(top):
@@ -31,7 +31,7 @@ def test_papers_separation_equation_is_correct_as_printed():
 @settings(max_examples=10)
 @given(st.data())
 def test_numeric_g_and_V_match_the_symbolic_derivation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     g_sym, V_sym = _lambdified(top)
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
@@ -43,7 +43,7 @@ def test_numeric_g_and_V_match_the_symbolic_derivation(data):
 @given(st.data())
 def test_energy_separates(data):
     """E = g(cos theta) theta_dot^2 + V(cos theta, D, lambda) at every state."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     assert np.isclose(S.g_coeff(top, np.cos(y[0])) * y[3] ** 2 + S.V_theta(top, y[0], D, lam), E, rtol=1e-11)
@@ -51,7 +51,7 @@ def test_energy_separates(data):
 
 @given(st.data())
 def test_quadratic_form(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, _ = integrals(top, y[0], y[3], y[4], y[5])
     z = np.cos(y[0])
@@ -100,7 +100,7 @@ def test_V_input_errors():
 @settings(max_examples=15)
 @given(st.data())
 def test_turning_points_bracket_the_motion_and_solve_V_equals_E(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.1))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     th1, th2 = S.turning_points(top, D, lam, E, theta0=y[0])
@@ -115,7 +115,7 @@ def test_turning_points_bracket_the_motion_and_solve_V_equals_E(data):
 @settings(max_examples=6, phases=SLOW_PHASES)
 @given(st.data())
 def test_turning_points_are_the_extremes_of_a_simulation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.2))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     th1, th2 = S.turning_points(top, D, lam, E, theta0=y[0])
@@ -156,7 +156,7 @@ def test_vectorised_turning_points_match_scalar_calls():
 @settings(max_examples=8, phases=SLOW_PHASES)
 @given(st.data())
 def test_nutation_period_matches_the_simulation_to_1e_10(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.2))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     th1, th2 = S.turning_points(top, D, lam, E, theta0=y[0])
@@ -183,7 +183,7 @@ def test_precession_per_period_matches_the_simulation():
 @settings(max_examples=6, phases=SLOW_PHASES)
 @given(st.data())
 def test_motion_from_integrals_matches_the_simulation(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.3))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     th1, th2 = S.turning_points(top, D, lam, E, theta0=y[0])
@@ -201,7 +201,7 @@ def test_motion_from_integrals_matches_the_simulation(data):
 
 @given(st.data())
 def test_state_from_integrals_round_trip(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top, theta_margin=0.1))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     sign = 1 if y[3] >= 0 else -1
@@ -274,7 +274,7 @@ def test_turning_points_from_a_turning_point_of_a_narrow_band():
 
 
 @settings(max_examples=30)
-@given(tops(), st.floats(-0.99, 0.99), st.floats(-1e-3, 1e-3))
+@given(any_tops(), st.floats(-0.99, 0.99), st.floats(-1e-3, 1e-3))
 def test_corrected_special_cases_against_the_numerical_potential(top, z, x):
     """symbolic.corrected_special_cases (V at lambda = 0, V at D = 0, g) against separation.V and g_coeff."""
     cases = SY.corrected_special_cases()
@@ -329,3 +329,15 @@ def test_motion_from_integrals_at_a_turning_point_ignores_the_sign():
             mo = S.motion_from_integrals(top, D, lam, E_ulp, t, theta0=y[0], sign=sign)
             assert np.allclose(mo.theta, traj.theta, rtol=0, atol=1e-11)
             assert np.allclose(mo.omega3, traj.omega3, rtol=1e-11, atol=0)
+
+
+@pytest.mark.parametrize("omega3", [2.78765437e-307, 1e-250, 1e-200, 1e-120])
+def test_turning_points_of_a_nearly_resting_top_are_numbers(omega3):
+    # A top released at rest at theta = 1 with a spin of denormal size (found by hypothesis, alpha = 1):
+    # D and lam are ~1e-300, V just off the pole must not be 0/0, and the motion swings through the
+    # upright pole (theta1 = 0, snapped) up to theta2 = 1, where E = U.
+    top = TippeTop(m=0.5, R=0.0625, alpha=1.0, I1=0.001953125, I3=0.001953125)
+    D, lam, E = integrals(top, 1.0, 0.0, 0.0, omega3)
+    th1, th2 = S.turning_points(top, D, lam, E, theta0=1.0)
+    assert th1 == 0.0
+    assert th2 == pytest.approx(1.0, abs=1e-12)

@@ -16,6 +16,12 @@ the planar-pendulum point D = λ = 0.  Above it, the **cusp surface**
 :math:`E_c(D, \lambda)` (:func:`cusp_surface`) separates waves (below) from
 loops (above).
 
+For some tops V has two wells for some (D, λ) and the minimal surface **folds**
+(:mod:`ttlib.atlas.folds`: :func:`fold_gamma`, :func:`h_turning_point`, :func:`is_folded`): every
+well is listed by :func:`local_minima`, :func:`classify` takes ``theta0`` to pick one, and
+:func:`pole_threshold`, ``vertical_rotations(...).on_surface`` and :func:`special_curves` follow
+the global minimum.
+
 The minimal surface is computed without a general-purpose minimiser: V is a
 quadratic form in (λ, D) whose coefficients depend on θ only
 (:func:`ttlib.separation.V_coefficients`), so V on a fixed θ grid costs three
@@ -33,13 +39,18 @@ from .classification import (  # noqa: F401
     KINDS, PRECESSION_NODES, net_precession, Classification, classify, MAP_CODES, kind_map, well_count,
 )
 from .curves import (  # noqa: F401
-    pole_coefficient, pole_curvature, pole_threshold, VerticalRotations, vertical_rotations, CuspSurface, cusp_surface, Curve, special_curves,
+    pole_coefficient, pole_curvature, pole_local_threshold, pole_threshold, VerticalRotations, vertical_rotations, CuspSurface, cusp_surface, Curve, special_curves,
 )
 
 __all__ = [
     "ATLAS_GRID", "V_theta_complex", "dV_dtheta", "minimal_surface", "local_minima",
-    "Classification", "classify", "KINDS", "pole_curvature", "pole_coefficient", "pole_threshold", "VerticalRotations",
+    "Classification", "classify", "KINDS", "pole_curvature", "pole_coefficient", "pole_local_threshold", "pole_threshold", "VerticalRotations",
     "vertical_rotations", "h_ratio", "CuspSurface", "cusp_surface", "Curve", "special_curves",
     "MAP_CODES", "kind_map", "well_count", "PRECESSION_NODES", "net_precession", "dV_dz", "d2V_dz2",
 ]
 
+from .folds import (  # noqa: E402,F401
+    pole_series, fold_gamma, h_turning_point, is_folded, maxwell_threshold,
+)
+
+__all__ += ["pole_series", "fold_gamma", "h_turning_point", "is_folded", "maxwell_threshold"]

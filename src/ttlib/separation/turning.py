@@ -208,7 +208,8 @@ def turning_points(top: "TippeTop", D: ArrayLike, lam: ArrayLike, E: ArrayLike,
             else:
                 a, b = np.maximum(grid[np.maximum(jj - 1, 0)], tl), grid[jj]
             # on the pole side the bracket end may be the pole itself, where V = +inf: step off it
-            a = np.where(a == 0.0, 1e-300, a)
+            # (to 1e-150, where sin^2 does not underflow: V stays a number for tiny D and lam)
+            a = np.where(a == 0.0, 1e-150, a)
             b = np.where(b == np.pi, np.nextafter(np.pi, 0), b)
             fa, fb = h(a, Dl, ll, El), h(b, Dl, ll, El)
             ok = ~reaches_pole & (np.sign(fa) != np.sign(fb))
