@@ -352,7 +352,7 @@ def errata_plain(text: str) -> str:
 
 
 def errata_cite(text: str, numbers: dict[str, str] | None = None) -> str:
-    r"""Replace the paper's equation labels ``(sepeq)`` in ``text`` by their published numbers ``(4.2)``.
+    r"""Replace the paper's equation labels ``(sepeq)`` in ``text`` by their published numbers ``(9)``.
 
     Parameters
     ----------
