@@ -28,10 +28,10 @@ NITPICK_IGNORE_REGEX = [
     # other libraries' types (no intersphinx without network)
     ("py:(class|func|meth|data|obj|attr|exc)",
      r"(numpy|np|scipy|sympy|sp|matplotlib|mpl_toolkits|plotly|pathlib|functools|typing|collections|os|"
-     r"inspect)(\..*)?"),
+     r"inspect|pandas|ast)(\..*)?"),
     ("py:class", r"ndarray|NDArray|ArrayLike|array_like|array-like|array|scalar|optional|callables?|"
                  r"sequence|iterable|mapping|path|path-like|Axes|Axes3D|Figure|dict-like|Expr|Symbol|"
-                 r"OdeResult|real"),
+                 r"OdeResult|real|Matrix|sequences"),
     # numpydoc type specs: "ndarray, shape (N, 6)", "shape (3, *S)", "{+1, -1}", "float or ndarray",
     # words of prose
     ("py:class", r"shape.*|.*\s.*|[-+]?\d+\}?|\{.*|.*\}|\*?[A-Za-z]\)?"),

@@ -43,7 +43,7 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
 
     The hash runs over the text ``"sympy <version>"`` and, for each function,
     its qualified name and its code: the syntax tree of its source
-    (:func:`inspect.getsource`, :func:`ast.dump`) without docstrings, so that
+    (:func:`inspect.getsource`, ``ast.dump``) without docstrings, so that
     editing a docstring or a comment leaves the cache valid while any change of
     the code makes it stale.
 

@@ -378,7 +378,7 @@ def expected_steps(top: "TippeTop", y0: NDArray, t: NDArray, rtol: float = RTOL,
     t : ndarray, shape (N,)
         Output times [s]; only ``t[0]`` and ``t[-1]`` matter.
     rtol : float, optional
-        The solver's relative tolerance (default :data:`RTOL`).
+        The solver's relative tolerance (default ``RTOL`` = 1e-13).
     max_step : float, optional
         The solver's largest step [s] (default no limit).
 

@@ -84,7 +84,7 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
     :math:`Q = w_0 + w_1 t + w_2 t^2 + \dots`, :math:`t = 1 + \cos\theta`, in units of
     :math:`1/(mR^2)`; Q is analytic in t there (N ∝ t), and the coefficients are computed by
     Cauchy's integral on the circle :math:`|t| = 0.05` (a discrete Fourier transform of
-    :data:`CAUCHY_POINTS` values; relative error ~1e-13, checked against 40-digit mpmath in
+    ``CAUCHY_POINTS`` (64) values; relative error ~1e-13, checked against 40-digit mpmath in
     the tests).  In closed form :math:`w_0 = 1/(2k(1+\alpha)^2)` (the spin energy
     :math:`D^2/(2I_3 d(-1))` with :math:`D = r_-\lambda`) and
     :math:`w_1 = (k + 1 + \alpha)^2/\bigl(4k^2(1+\alpha)^2(\gamma k + (1+\alpha)^2)\bigr) > 0` (the
@@ -101,7 +101,7 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
 
     Returns
     -------
-    ndarray, shape (order,) + broadcast shape
+    ndarray, shape ``(order,) + broadcast shape``
         :math:`w_0, \dots, w_{order-1}` [1/(mR²)].
 
     Raises
