@@ -24,6 +24,10 @@ parts:
       - file: book/paper_map
       - file: book/using_ttlib
       - file: book/api
+        sections:
+          - file: book/api_foundations
+          - file: book/api_motions
+          - file: book/api_applications
       - file: book/reproducing
       - file: book/references
       - file: book/book_index

@@ -405,16 +405,21 @@ def api_page_faults(text: str, modules: list[str], floors: list[set[str]]) -> li
     return faults
 
 
-API_PAGE = ROOT / "book" / "api.md"
+#: the API reference: an overview page and three pages of floors, read in this order
+API_PAGES = [ROOT / "book" / f"{name}.md" for name in ("api", "api_foundations", "api_motions", "api_applications")]
 TOP_LEVEL = sorted(info.name for info in pkgutil.iter_modules(ttlib.__path__) if not info.name.startswith("_"))
 
 
+def _api_text() -> str:
+    return "\n".join(page.read_text() for page in API_PAGES)
+
+
 def test_the_api_page_documents_every_public_module_floor_by_floor():
-    assert api_page_faults(API_PAGE.read_text(), TOP_LEVEL, _floors()) == []
+    assert api_page_faults(_api_text(), TOP_LEVEL, _floors()) == []
 
 
 def test_the_api_page_check_finds_planted_faults():
-    text = API_PAGE.read_text()
+    text = _api_text()
     missing = text.replace(".. automodule:: ttlib.stability", "")
     assert api_page_faults(missing, TOP_LEVEL, _floors())[0] == "ttlib.stability is not documented"
     gone = text + "\n.. automodule:: ttlib.errata_checks\n"

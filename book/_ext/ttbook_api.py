@@ -1,4 +1,4 @@
-"""Sphinx settings for the book's API reference (book/api.md), in one place.
+"""Sphinx settings for the book's API reference (book/api.md and its three pages of floors), in one place.
 
 Loaded through ``sphinx.local_extensions`` in _config.yml.  It
 
