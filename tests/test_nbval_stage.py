@@ -22,7 +22,23 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PYTHON = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
-SMALL = ROOT / "book" / "intro.ipynb"
+#: a small notebook with stored outputs, as the book's chapters are stored: the top's I1 printed
+#: with a fixed number of digits (written by the README's refresh command in the tests below)
+SMALL_SOURCE = """\
+from ttlib import DEFAULT_TOP
+print(f"I1 = {DEFAULT_TOP.I1:.4g} kg m^2")
+"""
+
+
+def _small_notebook(path: Path) -> Path:
+    """Write and execute (in place, at full speed, as the README says) the small notebook."""
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("A small page."), nbformat.v4.new_code_cell(SMALL_SOURCE)]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, path)
+    subprocess.run([str(ROOT / ".venv" / "bin" / "jupyter"), "nbconvert", "--to", "notebook", "--execute",
+                    "--inplace", str(path)], check=True, capture_output=True, env=_env(), timeout=300)
+    return path
 
 
 @pytest.fixture
@@ -52,9 +68,9 @@ def _env() -> dict[str, str]:
 
 
 def test_unchanged_copies_pass_each_on_one_worker(tmp_path):
-    a, b = tmp_path / "intro_a.ipynb", tmp_path / "intro_b.ipynb"
-    for p in (a, b):
-        shutil.copy(SMALL, p)
+    a = _small_notebook(tmp_path / "intro_a.ipynb")
+    b = tmp_path / "intro_b.ipynb"
+    shutil.copy(a, b)
     r = nbval_stage(a, b)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert "[nbval] environment: NPY_DISABLE_CPU_FEATURES=" in r.stdout
@@ -63,7 +79,7 @@ def test_unchanged_copies_pass_each_on_one_worker(tmp_path):
 
 
 def test_a_stored_output_changed_by_one_digit_fails(tmp_path):
-    nb = json.loads(SMALL.read_text())
+    nb = json.loads(_small_notebook(tmp_path / "stored.ipynb").read_text())
     changed = False
     for cell in nb["cells"]:
         for out in cell.get("outputs", []):
@@ -71,12 +87,12 @@ def test_a_stored_output_changed_by_one_digit_fails(tmp_path):
             if not changed and "3.008e-06" in text:
                 out["text"] = text.replace("3.008e-06", "3.009e-06", 1)
                 changed = True
-    assert changed, "intro.ipynb no longer prints I1 = 3.008e-06: choose another digit to change"
+    assert changed, "the small notebook no longer prints I1 = 3.008e-06: choose another digit to change"
     p = tmp_path / "intro.ipynb"
     p.write_text(json.dumps(nb, indent=1))
     r = nbval_stage(p)
     assert r.returncode != 0
-    assert "3.009e-06" in r.stdout and "FAILED" in r.stdout and "intro.ipynb::Cell 1" in r.stdout
+    assert "3.009e-06" in r.stdout and "FAILED" in r.stdout and "intro.ipynb::Cell 0" in r.stdout
     assert "Cell execution caused an exception" not in r.stdout
 
 
