@@ -4,7 +4,7 @@ import functools
 import math
 import os
 import sys
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor
 
 import logging
 
@@ -13,14 +13,13 @@ import psutil
 import numpy as np
 import pytest
 import xarray as xr
-from distributed import Client, LocalCluster
 
 import ttlib
 from ttlib import DEFAULT_TOP, TippeTop
 from ttlib.integrals import integrals
 from ttlib.separation import nutation_period
 from ttlib.stability import vertical_spin_threshold
-from ttlib.sweep import SerialExecutor, load, save, sweep
+from ttlib.sweep import SerialExecutor, load, process_pool, save, sweep
 
 # dask workers are fresh processes that may not find this test file on their path: ship its
 # functions by value
@@ -78,6 +77,8 @@ def dask_executor():
     """A dask cluster of two worker processes on the loopback interface, as an Executor; on exit, that
     no worker process survives.  Used by one test only, so that the cluster starts once whichever
     xdist worker runs it."""
+    from distributed import Client, LocalCluster     # here: the processes that import this file need not
+
     # the scheduler's HTTP server (no dashboard: bokeh is not installed) on a free loopback port, not 8787
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address="127.0.0.1:0",
                       host="127.0.0.1", scheduler_port=0, silence_logs=logging.ERROR) as cluster, \
@@ -94,7 +95,7 @@ def dask_executor():
 @pytest.fixture(scope="module")
 def executors():
     """The local executors: in-process, two processes, two threads."""
-    with ProcessPoolExecutor(max_workers=2) as processes, ThreadPoolExecutor(max_workers=2) as threads:
+    with process_pool(2) as processes, ThreadPoolExecutor(max_workers=2) as threads:
         yield {"serial": SerialExecutor(), "processes": processes, "threads": threads}
 
 
@@ -161,20 +162,15 @@ def test_nutation_periods_at_explicit_points_equal_the_loop(executors, where):
     assert ds.attrs["sweep_product"] == 0
 
 
-def test_the_default_executor_uses_local_processes_and_equals_the_loop():
-    ds = sweep(closed_form, GRID)
-    ref = loop(closed_form, GRID)
-    for k in ref:
-        np.testing.assert_array_equal(ds[k].values, ref[k])
+def where(x):
+    return {"pid": os.getpid(), "parent": os.getppid()}
 
 
-def pid(x):
-    return os.getpid()
-
-
-def test_the_default_executor_runs_in_other_processes():
-    ds = sweep(pid, {"x": np.arange(8.0)})
+def test_the_default_executor_runs_in_processes_that_are_not_forked_from_this_one():
+    ds = sweep(where, {"x": np.arange(8.0)})
     assert os.getpid() not in set(ds["pid"].values.tolist())
+    # forkserver: the workers' parent is the fork server, not this (multi-threaded) process
+    assert os.getpid() not in set(ds["parent"].values.tolist())
 
 
 def test_chunks_of_any_size_give_the_same_dataset():
@@ -237,7 +233,7 @@ def test_explicit_points_of_unequal_length_are_refused():
     with pytest.raises(ValueError, match="equal length: x has 2, y has 3"):
         sweep(closed_form, {"x": [1.0, 2.0], "y": [1.0, 2.0, 3.0]}, SerialExecutor(), product=False)
     with pytest.raises(ValueError, match="'point' is the dimension of explicit points"):
-        sweep(pid, {"point": [1.0]}, SerialExecutor(), product=False)
+        sweep(where, {"point": [1.0]}, SerialExecutor(), product=False)
 
 
 def ragged(x, y):
@@ -276,6 +272,12 @@ def named_like_the_grid(x, y):
 def test_bad_names_and_options_are_refused(kwargs, func, match):
     with pytest.raises(ValueError, match=match):
         sweep(func, GRID, SerialExecutor(), **kwargs)
+
+
+def test_a_process_pool_of_a_bad_size_is_refused():
+    for bad in (0, 1.5, True):
+        with pytest.raises(ValueError, match="max_workers must be a positive integer"):
+            process_pool(bad)
 
 
 def test_an_object_that_is_no_executor_is_refused():

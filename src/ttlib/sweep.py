@@ -6,7 +6,7 @@ returns the results as a labelled :class:`xarray.Dataset`; :func:`save` and
 chunk) and submitted to any :class:`concurrent.futures.Executor`:
 
 - by default a :class:`~concurrent.futures.ProcessPoolExecutor` with one
-  process per core of this machine;
+  process per core of this machine (:func:`process_pool`);
 - a :class:`~concurrent.futures.ThreadPoolExecutor`, or :class:`SerialExecutor`
   (in the calling process, for debugging);
 - a dask cluster: ``client.get_executor()`` of a ``dask.distributed.Client``.
@@ -23,6 +23,7 @@ import functools
 import importlib.metadata
 import itertools
 import math
+import multiprocessing
 import os
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -32,7 +33,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike
 
-__all__ = ["sweep", "save", "load", "SerialExecutor"]
+__all__ = ["sweep", "save", "load", "process_pool", "SerialExecutor"]
 
 #: the dimension of the points of an explicit grid (``product=False``)
 POINT_DIM = "point"
@@ -68,6 +69,37 @@ def _local_cores() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
         return os.cpu_count() or 1
+
+
+def process_pool(max_workers: int | None = None) -> cf.ProcessPoolExecutor:
+    """The default executor of :func:`sweep`: a process pool, one process per core.
+
+    Its processes are started by the ``forkserver`` method (``spawn`` where there is
+    none), not by ``fork``: forking a process that runs threads (a dask client, a
+    thread pool, the test runner) can deadlock the child, and Python 3.12+ warns
+    of it.  Each process imports the swept function's modules once.
+
+    Parameters
+    ----------
+    max_workers : int, optional
+        The number of processes (default: the cores this process may run on).
+
+    Returns
+    -------
+    concurrent.futures.ProcessPoolExecutor
+        A new pool; shut it down after use (``with process_pool() as pool: ...``).
+
+    Raises
+    ------
+    ValueError
+        If ``max_workers`` is not a positive integer.
+    """
+    if max_workers is None:
+        max_workers = _local_cores()
+    if isinstance(max_workers, bool) or not isinstance(max_workers, int) or max_workers < 1:
+        raise ValueError(f"max_workers must be a positive integer, got {max_workers!r}")
+    method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+    return cf.ProcessPoolExecutor(max_workers=max_workers, mp_context=multiprocessing.get_context(method))
 
 
 def _point_text(names: Sequence[str], values: Sequence[Any]) -> str:
@@ -196,8 +228,8 @@ def sweep(func: Callable[..., Any],
         within each parameter); with ``product=False`` the arrays, of equal length,
         list the points one by one.
     executor : concurrent.futures.Executor, optional
-        Where the chunks run.  Default: a new ``ProcessPoolExecutor`` with one process
-        per core, shut down on return.  An executor given is used and left running; for
+        Where the chunks run.  Default: a new :func:`process_pool`, one process per
+        core, shut down on return.  An executor given is used and left running; for
         a dask cluster pass ``client.get_executor()``.
     product : bool, default True
         Cartesian product (True) or explicit points (False).
@@ -275,7 +307,7 @@ def sweep(func: Callable[..., Any],
     chunks = [points[i:i + chunksize] for i in range(0, n, chunksize)]
 
     if executor is None:
-        with cf.ProcessPoolExecutor(max_workers=_local_cores()) as pool:
+        with process_pool() as pool:
             results = _run(pool, func, axis_names, chunks)
     else:
         results = _run(executor, func, axis_names, chunks)
