@@ -30,6 +30,7 @@ derivation_cache  the on-disk cache of the slow derivations
 errata      every formula of the paper with its computed verdict (a package: records, exact checks, numeric claims)
 drawing     figures of the top itself
 presentation  book-only presentation (MyST tables); the top floor, imported by no module
+sweep       a function over a parameter grid on any executor (processes, dask), as an xarray Dataset
 """
 from .kinematics import euler_to_vector, vector_to_euler
 from .simulation import Trajectory
