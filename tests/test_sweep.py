@@ -289,9 +289,15 @@ def text(x):
     return "a"
 
 
-def test_a_non_numeric_result_is_refused():
+def nothing(x):
+    return {}
+
+
+def test_a_non_numeric_or_empty_result_is_refused():
     with pytest.raises(ValueError, match="output 'text' must be numbers"):
         sweep(text, {"x": [1.0]}, SerialExecutor())
+    with pytest.raises(ValueError, match=r"no output \(an empty dict\) at the first grid point x=1.0"):
+        sweep(nothing, {"x": [1.0]}, SerialExecutor())
 
 
 def fails_at_two(x, y):

@@ -261,9 +261,10 @@ def sweep(func: Callable[..., Any],
     ValueError
         For an empty grid or an empty or non-1-D parameter, duplicate names (grid
         names, output names, or an output named like a grid name), duplicate values in
-        a product, explicit points of unequal length, a non-positive ``chunksize``, or
-        a result whose structure or shape differs from that at the first point (the
-        message names both points).
+        a product, explicit points of unequal length, a non-positive ``chunksize``, an
+        executor that is not a ``concurrent.futures.Executor``, no output or a
+        non-numeric one, or a result whose structure or shape differs from that at the
+        first point (the message names both points).
     Exception
         Whatever ``func`` raises, with a note naming the grid point.
 
@@ -314,6 +315,9 @@ def sweep(func: Callable[..., Any],
 
     default = _default_name(func)
     first = _outputs(results[0], names, default)
+    if not first[1]:
+        raise ValueError(f"func returned no output (an empty {first[0]}) at the first grid point "
+                         f"{_point_text(axis_names, points[0])}")
     arrays: dict[str, list[np.ndarray]] = {k: [] for k in first[1]}
     for i, result in enumerate(results):
         out = _outputs(result, names, default)
@@ -380,8 +384,10 @@ def save(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     Parameters
     ----------
     ds : xarray.Dataset
-        A result of :func:`sweep` (or any Dataset that netCDF-3 can hold: numbers,
-        strings, booleans; 64-bit integers are stored as 32-bit ones if they fit).
+        A result of :func:`sweep` (or any Dataset that netCDF-3 can hold: real
+        numbers, strings, booleans).  64-bit integers are stored, and read back, as
+        32-bit ones (xarray refuses those that do not fit); complex outputs are
+        refused (return their real and imaginary parts as two outputs).
     path : str or os.PathLike
         The file to write (overwritten).
 
@@ -389,6 +395,11 @@ def save(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     -------
     pathlib.Path
         ``path``.
+
+    Raises
+    ------
+    ValueError
+        From xarray, for data that netCDF-3 cannot hold.
 
     Examples
     --------
