@@ -1,16 +1,15 @@
 """ttlib.sweep: the same sweep on a plain loop, in-process, on a process pool and on a dask cluster."""
 import contextlib
 import functools
+import logging
 import math
 import os
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-import logging
-
 import cloudpickle
-import psutil
 import numpy as np
+import psutil
 import pytest
 import xarray as xr
 
@@ -40,7 +39,7 @@ def threshold_of(alpha, gamma):
 
 
 def omega_c(alpha, gamma):
-    """The same threshold written out independently: 2 sqrt(m g R alpha (I1 + m R^2 (1+alpha)^2)) / (I3 + m R^2 (1+alpha))."""
+    """The same threshold written out: 2 sqrt(m g R alpha (I1 + m R^2 (1+alpha)^2)) / (I3 + m R^2 (1+alpha))."""
     m, R, g, I3 = DEFAULT_TOP.m, DEFAULT_TOP.R, DEFAULT_TOP.g, DEFAULT_TOP.I3
     I1 = gamma * I3
     return 2 * math.sqrt(m * g * R * alpha * (I1 + m * R**2 * (1 + alpha) ** 2)) / (I3 + m * R**2 * (1 + alpha))
