@@ -1,10 +1,26 @@
 r"""The rolling and sliding tippe top (the paper's equations (TTnewtondyn)).
 
 The contact point may slide.  The contact force is
-:math:`F = g_n\hat z + F_f` with the friction law of the paper,
-:math:`F_f = -\mu\, g_n\, v_A`, where :math:`v_A = v_{CM} + \omega\times a` is
-the (horizontal) sliding velocity and μ a friction coefficient in s/m.  The
-equations are
+:math:`F = g_n\hat z + F_f`, where :math:`v_A = v_{CM} + \omega\times a` is
+the (horizontal) sliding velocity, with one of two friction laws
+(``friction=``), both of the form :math:`F_f = -\kappa\, g_n\, v_A`:
+
+``"viscous"`` (the paper's law)
+    :math:`F_f = -\mu\, g_n\, v_A`, :math:`\kappa = \mu`, μ in s/m.
+``"coulomb"`` (regularised Coulomb friction)
+    :math:`F_f = -\mu\, g_n\, v_A/\sqrt{|v_A|^2 + \varepsilon^2}`,
+    :math:`\kappa = \mu/\sqrt{|v_A|^2+\varepsilon^2}`, μ dimensionless and ε
+    a smoothing speed in m/s (default :data:`COULOMB_SMOOTHING`).  For
+    :math:`|v_A| \gg \varepsilon` this is Coulomb's law
+    :math:`|F_f| = \mu g_n`, directed against the sliding; for
+    :math:`|v_A| \ll \varepsilon` a viscous law with the large coefficient
+    μ/ε, so that a top that rolls keeps rolling up to a sliding speed
+    :math:`|v_A| \approx \varepsilon\,|F_f|/(\mu g_n)` (the stick phase of
+    Coulomb's law, smoothed).  The right-hand side stays Lipschitz, and as
+    ε → 0 the motion converges to that of the discontinuous law
+    (tested against halved ε).  :math:`|F_f| \le \mu g_n` always.
+
+The equations are
 
 .. math::
 
@@ -22,7 +38,7 @@ for all time.  Differentiating once more and writing
               {1/m + R\alpha\,(p\times\hat 3)_z}.
 
 Jellett's :math:`\lambda = -L\cdot a/R` is conserved for any friction law,
-and :math:`\dot E = F\cdot v_A = -\mu g_n|v_A|^2 \le 0` while :math:`g_n \ge 0`.
+and :math:`\dot E = F\cdot v_A = -\kappa g_n|v_A|^2 \le 0` while :math:`g_n \ge 0`.
 """
 from __future__ import annotations
 
@@ -35,17 +51,65 @@ from numpy.typing import ArrayLike, NDArray
 from .integrals import vector_integrals
 from .kinematics import as_initial_state, euler_to_vector, orientation_state
 from .simulation import ATOL, RTOL, Trajectory, check_times, sample_path, solve
-from .validation import check_mu
+from .validation import check_mu, check_real
 
 if TYPE_CHECKING:  # pragma: no cover
     from .top import TippeTop
 
-__all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding"]
+__all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding", "FRICTION_LAWS",
+           "COULOMB_SMOOTHING", "check_friction_law"]
 
 _Z = np.array([0.0, 0.0, 1.0])
 #: the integration stops when the contact condition's factor falls below this [-]
 #: (without friction the factor is 1 + m (a x z).I^-1(a x z) >= 1)
 SINGULAR_MARGIN = 1e-3
+#: the friction laws of :func:`simulate_sliding` (see the module docstring)
+FRICTION_LAWS = ("viscous", "coulomb")
+#: default smoothing speed ε [m/s] of the regularised Coulomb law
+COULOMB_SMOOTHING = 1e-3
+
+
+def check_friction_law(friction: object, eps: object) -> tuple[str, float]:
+    r"""Check a friction law's name and its smoothing speed.
+
+    Parameters
+    ----------
+    friction : str
+        One of :data:`FRICTION_LAWS`.
+    eps : float
+        Smoothing speed ε [m/s] of the Coulomb law, finite and positive
+        (checked for every law, used by ``"coulomb"`` only).
+
+    Returns
+    -------
+    friction : str
+    eps : float
+
+    Raises
+    ------
+    ValueError
+        If ``friction`` is not one of :data:`FRICTION_LAWS`, or ``eps`` is
+        not a finite positive real number.
+
+    Examples
+    --------
+    >>> check_friction_law("coulomb", 1e-3)
+    ('coulomb', 0.001)
+    >>> check_friction_law("dry", 1e-3)
+    Traceback (most recent call last):
+    ...
+    ValueError: friction must be one of ('viscous', 'coulomb'), got 'dry'
+    >>> check_friction_law("coulomb", 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: eps must be a positive smoothing speed [m/s], got 0.0
+    """
+    if not isinstance(friction, str) or friction not in FRICTION_LAWS:
+        raise ValueError(f"friction must be one of {FRICTION_LAWS}, got {friction!r}")
+    eps = check_real("eps", eps)
+    if not eps > 0.0:
+        raise ValueError(f"eps must be a positive smoothing speed [m/s], got {eps!r}")
+    return friction, eps
 
 
 @dataclass(frozen=True)
@@ -60,7 +124,11 @@ class SlidingTrajectory(Trajectory):
     sliding_velocity : ndarray, shape (N, 3)
         :math:`v_A` [m/s] (horizontal).
     mu : float
-        Friction coefficient [s/m].
+        Friction coefficient: [s/m] for the viscous law, [-] for Coulomb's.
+    friction : str
+        The friction law, one of :data:`FRICTION_LAWS`.
+    eps : float
+        The smoothing speed of the Coulomb law [m/s].
     contact_lost_at : float or None
         Time at which the normal force reached zero (the integration stops
         there: the model does not describe a jumping top), else ``None``.
@@ -92,6 +160,8 @@ class SlidingTrajectory(Trajectory):
     sliding_velocity: NDArray = None  # type: ignore[assignment]
     contact_factor: NDArray = None  # type: ignore[assignment]
     mu: float = np.nan
+    friction: str = "viscous"
+    eps: float = COULOMB_SMOOTHING
     contact_lost_at: float | None = None
     singular_at: float | None = None
 
@@ -112,13 +182,15 @@ def _inertia_inverse_apply(top: "TippeTop", e3: NDArray, x: NDArray) -> NDArray:
     return (x - (top.I3 - top.I1) / top.I3 * np.dot(x, e3) * e3) / top.I1
 
 
-def _dynamics(top: "TippeTop", x: NDArray, mu: float):
+def _dynamics(top: "TippeTop", x: NDArray, mu: float, friction: str = "viscous",
+              eps: float = COULOMB_SMOOTHING):
     omega, e3, b1, vxy = x[:3], x[3:6], x[6:9], x[11:13]
     a = top.R * (top.alpha * e3 - _Z)
     e3dot = np.cross(omega, e3)
     v = np.array([vxy[0], vxy[1], -top.R * top.alpha * e3dot[2]])
     vA = v + np.cross(omega, a)
-    u = _Z - mu * vA
+    kappa = mu / np.sqrt(vA[0] ** 2 + vA[1] ** 2 + eps ** 2) if friction == "coulomb" else mu
+    u = _Z - kappa * vA
     p = _inertia_inverse_apply(top, e3, np.cross(a, u))
     q = (top.I3 - top.I1) * np.dot(omega, e3) * _inertia_inverse_apply(top, e3, e3dot)
     Ra = top.R * top.alpha
@@ -128,13 +200,15 @@ def _dynamics(top: "TippeTop", x: NDArray, mu: float):
     return omega_dot, e3dot, np.cross(omega, b1), v, vA, F, gn
 
 
-def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float) -> NDArray:
+def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float, friction: str = "viscous",
+                eps: float = COULOMB_SMOOTHING) -> NDArray:
     r"""Right-hand side of the rolling-and-sliding equations.
 
     :math:`\dot\omega = g_n p - q`, :math:`\dot{\hat 3} = \omega\times\hat 3`,
     :math:`\dot b_1 = \omega\times b_1`, :math:`\dot s_{xy} = v_{xy}`,
-    :math:`\dot v_{xy} = F_{xy}/m` with :math:`F = g_n(\hat z - \mu v_A)` and
-    the normal force :math:`g_n` of the module docstring.
+    :math:`\dot v_{xy} = F_{xy}/m` with :math:`F = g_n(\hat z - \kappa v_A)` and
+    the normal force :math:`g_n` of the module docstring (κ = μ for the
+    viscous law, :math:`\mu/\sqrt{|v_A|^2+\varepsilon^2}` for Coulomb's).
 
     Parameters
     ----------
@@ -147,7 +221,11 @@ def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float) -> NDArray:
         [rad/s], symmetry axis and body axis [-], horizontal position [m] and
         velocity [m/s] of the centre of mass.  Not validated.
     mu : float
-        Friction coefficient [s/m].
+        Friction coefficient ([s/m] viscous, [-] Coulomb).
+    friction : str, optional
+        ``"viscous"`` (default) or ``"coulomb"`` (not validated).
+    eps : float, optional
+        Smoothing speed of the Coulomb law [m/s] (not validated).
 
     Returns
     -------
@@ -171,14 +249,19 @@ def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float) -> NDArray:
     [0.0, 0.0]
     """
     x = np.asarray(x, dtype=float)
-    omega_dot, e3dot, b1dot, v, _, F, _ = _dynamics(top, x, mu)
+    omega_dot, e3dot, b1dot, v, _, F, _ = _dynamics(top, x, mu, friction, eps)
     return np.concatenate([omega_dot, e3dot, b1dot, v[:2], F[:2] / top.m])
 
 
-def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: float, *,
+def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: float,
+                     friction: str = "viscous", *, eps: float = COULOMB_SMOOTHING,
                      v0: ArrayLike | None = None, rtol: float = RTOL, atol: float = ATOL,
                      max_step: float = np.inf) -> SlidingTrajectory:
-    r"""Integrate a rolling-and-sliding motion with the friction law :math:`F_f = -\mu g_n v_A`.
+    r"""Integrate a rolling-and-sliding motion with viscous or (regularised) Coulomb friction.
+
+    The friction force is :math:`F_f = -\mu g_n v_A` (``"viscous"``) or
+    :math:`F_f = -\mu g_n v_A/\sqrt{|v_A|^2+\varepsilon^2}` (``"coulomb"``),
+    see the module docstring.
 
     Parameters
     ----------
@@ -190,7 +273,13 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     t_eval : array_like, shape (N,)
         Strictly increasing output times [s].
     mu : float
-        Friction coefficient [s/m], ``mu >= 0`` (``mu = 0`` is a frictionless plane).
+        Friction coefficient, ``mu >= 0`` (``mu = 0`` is a frictionless
+        plane): [s/m] for the viscous law, dimensionless for Coulomb's.
+    friction : {"viscous", "coulomb"}, optional
+        The friction law; default ``"viscous"``, the paper's.
+    eps : float, optional
+        Smoothing speed ε [m/s] of the Coulomb law, ``eps > 0``; default
+        :data:`COULOMB_SMOOTHING` (1e-3 m/s).  Unused by the viscous law.
     v0 : array_like, shape (2,), optional
         Initial horizontal velocity of the centre of mass [m/s].  Default:
         the rolling value :math:`-(\omega\times a)_{xy}`, so that the top
@@ -207,7 +296,9 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Raises
     ------
     ValueError
-        If ``mu`` is not a finite non-negative real number; if ``y0`` is not
+        If ``mu`` is not a finite non-negative real number; if ``friction``
+        is not one of :data:`FRICTION_LAWS` or ``eps`` not a finite positive
+        number; if ``y0`` is not
         a finite state of shape (6,); if ``t_eval`` is not a finite strictly
         increasing 1-D array of at least 2 times; if ``v0`` is not finite of
         shape (2,); if the initial contact factor is not above
@@ -234,8 +325,15 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     Traceback (most recent call last):
     ...
     ValueError: mu must be a finite non-negative number, got -0.1
+
+    Coulomb friction with μ = 0.3: the friction force never exceeds μ g_n.
+
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3, "coulomb")
+    >>> bool(np.all(np.hypot(*traj.tangential_force.T) <= 0.3 * traj.normal_force))
+    True
     """
     mu = check_mu(mu)
+    friction, eps = check_friction_law(friction, eps)
     y0 = as_initial_state(y0)
     t = check_times(t_eval)
     vec0 = euler_to_vector(y0)
@@ -247,7 +345,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         if v0.shape != (2,) or not np.all(np.isfinite(v0)):
             raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
     state0 = np.concatenate([orientation_state(y0), [0.0, 0.0], v0])
-    kernel = sliding_kernel(top, mu)
+    kernel = sliding_kernel(top, mu, friction, eps)
     _, gn0, c0 = kernel(state0)
     if not c0 > SINGULAR_MARGIN:
         raise ValueError(f"the friction is too strong for this state: the contact condition's factor "
@@ -272,7 +370,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
     sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
     x, angles = sample_path(sol, t_out, fine)
-    rows = [_dynamics(top, x[:, i], mu) for i in range(x.shape[1])]
+    rows = [_dynamics(top, x[:, i], mu, friction, eps) for i in range(x.shape[1])]
     v = np.array([r[3] for r in rows])
     vA = np.array([r[4] for r in rows])
     F = np.array([r[5] for r in rows])
@@ -284,10 +382,10 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
         D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
         _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=np.array([kernel(x[:, i])[2] for i in range(x.shape[1])]),
-        mu=mu, contact_lost_at=lost, singular_at=sing)
+        mu=mu, friction=friction, eps=eps, contact_lost_at=lost, singular_at=sing)
 
 
-def sliding_kernel(top: "TippeTop", mu: float
+def sliding_kernel(top: "TippeTop", mu: float, friction: str = "viscous", eps: float = COULOMB_SMOOTHING
                    ) -> Callable[[Sequence[float]], tuple[list[float], float, float]]:
     r"""A fast scalar version of :func:`sliding_rhs` for the integrator.
 
@@ -300,12 +398,21 @@ def sliding_kernel(top: "TippeTop", mu: float
     the module docstring, written out component by
     component; tested against :func:`sliding_rhs`.
 
+    The formulas use only arithmetic, so the kernel is also a vectorised
+    one: given 13 arrays of one shape (``x`` of shape (13, n)) and ``mu`` a
+    float or an array of that shape, it returns arrays (the batch integrator
+    :mod:`ttlib.inversion_map` uses it so).
+
     Parameters
     ----------
     top : TippeTop
         The top's parameters (read once, when the kernel is made).
-    mu : float
-        Friction coefficient [s/m] (not validated).
+    mu : float or ndarray
+        Friction coefficient ([s/m] viscous, [-] Coulomb; not validated).
+    friction : str, optional
+        ``"viscous"`` (default) or ``"coulomb"`` (not validated).
+    eps : float, optional
+        Smoothing speed of the Coulomb law [m/s] (not validated).
 
     Returns
     -------
@@ -323,6 +430,16 @@ def sliding_kernel(top: "TippeTop", mu: float
     >>> dx, g_n, c = sliding_kernel(top, 0.3)(x)
     >>> bool(np.allclose(dx, sliding_rhs(top, 0.0, x, 0.3), rtol=1e-12))
     True
+    >>> dx, g_n, c = sliding_kernel(top, 0.3, "coulomb", 1e-3)(x)
+    >>> bool(np.allclose(dx, sliding_rhs(top, 0.0, x, 0.3, "coulomb", 1e-3), rtol=1e-12))
+    True
+
+    Vectorised over two states (columns), with one μ each:
+
+    >>> X = np.column_stack([x, x])
+    >>> dX, g_n2, c2 = sliding_kernel(top, np.array([0.3, 0.3]), "coulomb", 1e-3)(X)
+    >>> bool(np.allclose(np.array(dX)[:, 1], dx, rtol=1e-14)), g_n2.shape
+    (True, (2,))
 
     Without friction the factor is the closed form above:
 
@@ -336,6 +453,8 @@ def sliding_kernel(top: "TippeTop", mu: float
     dI = I3 - I1
     Ra = R * al
     k = dI / I3
+    coulomb = friction == "coulomb"
+    eps2 = eps * eps
 
     def f(x):
         w1, w2, w3, n1, n2, n3, b1, b2, b3, _, _, vx, vy = x
@@ -343,9 +462,11 @@ def sliding_kernel(top: "TippeTop", mu: float
         d1, d2, d3 = w2 * n3 - w3 * n2, w3 * n1 - w1 * n3, w1 * n2 - w2 * n1   # e3_dot
         vz = -Ra * d3
         # v_A = v + omega x a (horizontal)
-        u1 = -mu * (vx + w2 * a3 - w3 * a2)
-        u2 = -mu * (vy + w3 * a1 - w1 * a3)
-        u3 = 1.0 - mu * (vz + w1 * a2 - w2 * a1)
+        vA1, vA2 = vx + w2 * a3 - w3 * a2, vy + w3 * a1 - w1 * a3
+        kap = mu / (vA1 * vA1 + vA2 * vA2 + eps2) ** 0.5 if coulomb else mu
+        u1 = -kap * vA1
+        u2 = -kap * vA2
+        u3 = 1.0 - kap * (vz + w1 * a2 - w2 * a1)
         # p = I^-1 (a x u)
         c1, c2, c3 = a2 * u3 - a3 * u2, a3 * u1 - a1 * u3, a1 * u2 - a2 * u1
         cn = k * (c1 * n1 + c2 * n2 + c3 * n3)
