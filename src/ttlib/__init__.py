@@ -11,7 +11,7 @@ kinematics  frames, Euler angles and conversions between states
 equations   vector and coordinate equations of the rolling top, contact force
 integrals   Routh's D, Jellett's lambda, the energy E
 simulation  rolling trajectories (:func:`simulate`, :class:`Trajectory`)
-sliding     the rolling and sliding top with friction
+sliding     the rolling and sliding top with friction (viscous or regularised Coulomb)
 validation  the argument checks (finite, z, pole, sign, mu, angle), written once
 potential   the effective potential: g, V, its coefficients and N form, dV/dtheta, h, d2V/dz2
 separation  quadratures of the separation equation: turning points, periods, motion (a package)
@@ -24,6 +24,7 @@ friction    normal force and the friction cone along rolling motions
 stability   stationary rolling motions and their stability
 asymptotics the sliding top's gliding-free states, thresholds and stability
 inversion   the inverting top, its instantaneous integrals and the nutation comparison
+inversion_map  outcome maps of the sliding top: many runs at once (vectorised Dormand-Prince)
 symbolic    sympy derivations used by the book and the tests
 kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
