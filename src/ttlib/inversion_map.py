@@ -31,8 +31,8 @@ ends with one of the outcomes of :data:`OUTCOMES`:
     neither within the time window ``t_end`` (no rise, or a rise that has not
     reached π − 0.1; see ``theta_max``);
 ``"singular"`` (3)
-    the contact condition's factor fell to
-    :data:`ttlib.sliding.SINGULAR_MARGIN` (Painlevé's paradox) first.
+    the contact condition's factor fell to ``SINGULAR_MARGIN`` of
+    :mod:`ttlib.sliding` (Painlevé's paradox) first.
 
 The crossing times of θ = π/2 and θ = π − 0.1 are found on the cubic Hermite
 interpolant of :math:`\cos\theta = \hat 3_z` over the step (values and
@@ -81,8 +81,8 @@ class SlidingOutcomes:
         Initial spin [rad/s].
     mu : ndarray, shape S
         Friction coefficient ([s/m] viscous, [-] Coulomb).
-    outcome : ndarray of int8, shape S
-        Index into :data:`OUTCOMES`.
+    outcome : ndarray, shape S
+        Index into :data:`OUTCOMES` (``int8``).
     t_half : ndarray, shape S
         First time at which θ = π/2 [s]; ``nan`` if not reached.
     t_inverted : ndarray, shape S
