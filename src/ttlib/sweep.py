@@ -56,6 +56,20 @@ class SerialExecutor(cf.Executor):
     """
 
     def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> cf.Future:
+        """Run ``fn(*args, **kwargs)`` now, in this process.
+
+        Parameters
+        ----------
+        fn : callable
+            The task.
+        *args, **kwargs
+            Its arguments.
+
+        Returns
+        -------
+        concurrent.futures.Future
+            Done: holding the result, or the exception ``fn`` raised.
+        """
         future: cf.Future = cf.Future()
         try:
             future.set_result(fn(*args, **kwargs))
