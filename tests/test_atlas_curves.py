@@ -361,7 +361,10 @@ def test_classification_against_simulated_phi_dot(data):
     if kind == "waves":
         assert np.all(pd > 0) or np.all(pd < 0)
     elif kind == "loops":
-        assert pd.min() < -1e-6 * scale and pd.max() > 1e-6 * scale
+        # a sign change larger than the simulation's error (~1e-12 relative); next to the cusp
+        # surface the reversed part is tiny (1e-7 of the peak was found), and the last bits of
+        # the state (numpy's SIMD sin/cos) decide on which side of it a drawn state falls
+        assert pd.min() < -1e-9 * scale and pd.max() > 1e-9 * scale
     else:                          # cusps: phi_dot touches 0 but never changes sign
         assert kind == "cusps"
         assert np.all(pd >= -1e-7 * scale) or np.all(pd <= 1e-7 * scale)
