@@ -28,7 +28,7 @@ NITPICK_IGNORE_REGEX = [
     # other libraries' types (no intersphinx without network)
     ("py:(class|func|meth|data|obj|attr|exc)",
      r"(numpy|np|scipy|sympy|sp|matplotlib|mpl_toolkits|plotly|pathlib|functools|typing|collections|os|"
-     r"inspect|pandas|ast)(\..*)?"),
+     r"inspect|pandas|ast|xarray|concurrent|dask)(\..*)?"),
     ("py:class", r"ndarray|NDArray|ArrayLike|array_like|array-like|array|scalar|optional|callables?|"
                  r"sequence|iterable|mapping|path|path-like|Axes|Axes3D|Figure|dict-like|Expr|Symbol|"
                  r"OdeResult|real|Matrix|sequences"),

@@ -236,8 +236,9 @@ def sweep(func: Callable[..., Any],
         arrays; every point must return the same structure and shapes.  For a process
         pool or a cluster, ``func`` must be picklable (a module-level function or a
         ``partial`` of one).
-    grid : mapping or sequence of (name, values) pairs
-        The parameters, each with a 1-D array of values (numbers or strings).  With
+    grid : mapping or sequence
+        The parameters, ``{name: values}`` or ``[(name, values), ...]``, each
+        with a 1-D array of values (numbers or strings).  With
         ``product=True`` the points are the Cartesian product of the values (distinct
         within each parameter); with ``product=False`` the arrays, of equal length,
         list the points one by one.
