@@ -114,7 +114,7 @@ fi
 
 # ------------------------------------------------------------- 3. plotly.js
 # One local copy of plotly.js for every interactive figure of the book (the
-# pages load it with <script src>, see ttlib.plotly_offline), instead of 4.8 MB
+# pages load it with <script src>, see ttlib.presentation.plotly_html), instead of 4.8 MB
 # inlined into each page.  The version is the one the pinned plotly Python
 # package bundles (plotly.offline.get_plotlyjs_version()); Sphinx copies
 # _vendor/plotly/ to _build/html/plotly/.

@@ -20,7 +20,7 @@ import plotly.graph_objects as go
 import pytest
 import yaml
 
-from ttlib.plotly_offline import plotly_html
+from ttlib.presentation import plotly_html
 
 ROOT = Path(__file__).resolve().parents[1]
 MATHJAX = ROOT / "_vendor" / "mathjax"
@@ -75,7 +75,7 @@ SUB_INDEX = _page(
     "sub", "<p>" + INLINE.format("a^2+b^2=c^2") + " <a href='../clean.html#top-heading'>up</a></p>"
 ).replace('src="mathjax/tex-chtml.js"', 'src="../mathjax/tex-chtml.js"')
 
-# A 3-D plotly figure as the book writes it (ttlib.plotly_offline), loading the vendored
+# A 3-D plotly figure as the book writes it (ttlib.presentation.plotly_html), loading the vendored
 # plotly.js (_vendor/plotly/, made by scripts/setup-env.sh) from the shared folder plotly/;
 # a 3-D figure needs WebGL.
 PLOTLY_JS = ROOT / "_vendor" / "plotly" / "plotly.min.js"

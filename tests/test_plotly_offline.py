@@ -1,4 +1,4 @@
-"""ttlib.plotly_offline: plotly figures that load the book's one local copy of plotly.js."""
+"""ttlib.presentation (plotly): plotly figures that load the book's one local copy of plotly.js."""
 from __future__ import annotations
 
 import posixpath
@@ -10,7 +10,7 @@ import plotly.offline
 import pytest
 import yaml
 
-from ttlib.plotly_offline import BOOK_PLOTLY_SRC, PLOTLY_JS_VERSION, plotly_html
+from ttlib.presentation import BOOK_PLOTLY_SRC, PLOTLY_JS_VERSION, plotly_html
 
 ROOT = Path(__file__).resolve().parents[1]
 
