@@ -109,7 +109,15 @@ def test_the_same_sweeps_on_a_dask_cluster_equal_the_loop_and_the_local_executor
     assert "raised by test_sweep.fails_at_two at the grid point x=2.0, y=3.0" in info.value.__notes__
     for ds, (f, grid, kw) in zip(on_dask, cases):
         for name, ex in executors.items():
-            xr.testing.assert_identical(ds, sweep(f, grid, ex, **kw))
+            local = sweep(f, grid, ex, **kw)
+            if f is nutation:
+                # the period's quadrature uses BLAS, which dask's workers run on one thread
+                # (distributed's default OPENBLAS_NUM_THREADS=1) and the local pools on all:
+                # equal to rounding, not to the bit
+                xr.testing.assert_allclose(ds, local, rtol=1e-12, atol=0.0)
+                assert ds.attrs == local.attrs
+            else:
+                xr.testing.assert_identical(ds, local)
     closed, thresholds, periods = on_dask
     ref = loop(closed_form, GRID)
     for k in ("r", "atan", "powers"):

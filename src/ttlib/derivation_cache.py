@@ -7,8 +7,8 @@ integrals along them).  :func:`cached` stores their results as
 them back on later runs.
 
 Each file records a *fingerprint*: the sympy version and a SHA-256 hash of the
-code (the syntax tree, without docstrings) of the deriving function and of the
-functions it depends on.  A
+code (its tokens, without docstrings and comments) of the deriving function and
+of the functions it depends on.  A
 file whose fingerprint differs from the current one is *stale*: the result is
 derived afresh (and the file rewritten when the directory is writable), so an
 edit of the derivation can never be answered by an old result.
@@ -22,7 +22,9 @@ from __future__ import annotations
 import ast
 import hashlib
 import inspect
+import io
 import textwrap
+import tokenize
 import json
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -42,10 +44,10 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
     """SHA-256 of the sympy version and the code of ``derive`` and ``depends``.
 
     The hash runs over the text ``"sympy <version>"`` and, for each function,
-    its qualified name and its code: the syntax tree of its source
-    (:func:`inspect.getsource`, ``ast.dump``) without docstrings, so that
-    editing a docstring or a comment leaves the cache valid while any change of
-    the code makes it stale.
+    its qualified name and its code: the tokens of its source
+    (:func:`inspect.getsource`) without docstrings, comments or layout, the same
+    on every Python version, so that editing a docstring or a comment leaves the
+    cache valid while any change of the code makes it stale.
 
     Parameters
     ----------
@@ -86,15 +88,32 @@ def fingerprint(derive: Callable[[], Any], depends: Iterable[Callable] = ()) -> 
 
 
 def _code_of(f: Callable) -> str:
-    """The syntax tree of a function's source, without docstrings or positions."""
-    tree = ast.parse(textwrap.dedent(inspect.getsource(f)))
-    for node in ast.walk(tree):
+    """A function's code tokens, without docstrings, comments or layout.
+
+    The docstrings are found in the syntax tree and cut out of the source; the
+    rest is tokenized and its tokens joined, so the text is the same on every
+    Python version (an ``ast.dump`` is not: its fields change between versions).
+    """
+    source = textwrap.dedent(inspect.getsource(f))
+    lines = source.splitlines(keepends=True)
+    offsets = [0]
+    for line in lines:
+        offsets.append(offsets[-1] + len(line))
+    cuts = []
+    for node in ast.walk(ast.parse(source)):
         body = getattr(node, "body", None)
         if (isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Module))
                 and body and isinstance(body[0], ast.Expr)
                 and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str)):
-            node.body = body[1:] or [ast.Pass()]
-    return ast.dump(tree, include_attributes=False)
+            doc = body[0]
+            cuts.append((offsets[doc.lineno - 1] + doc.col_offset,
+                         offsets[doc.end_lineno - 1] + doc.end_col_offset))
+    for start, end in sorted(cuts, reverse=True):
+        source = source[:start] + "pass" + source[end:]
+    skip = {tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE, tokenize.INDENT, tokenize.DEDENT,
+            tokenize.ENCODING, tokenize.ENDMARKER}
+    tokens = tokenize.generate_tokens(io.StringIO(source).readline)
+    return " ".join(t.string for t in tokens if t.type not in skip)
 
 
 def encode(value: Any) -> Any:
