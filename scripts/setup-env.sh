@@ -35,7 +35,6 @@ MATHJAX_VERSION="3.2.2"
 MATHJAX_INTEGRITY="sha512-Bt+SSVU8eBG27zChVewOicYs7Xsdt40qm4+UpHyX7k0/O9NliPc+x77k1/FEsPsjKPZGJvtRZM1vO+geW0OhGw=="
 MATHJAX_DEST="$ROOT/_vendor/mathjax"
 MATHJAX_STAMP="$ROOT/_vendor/.mathjax.stamp"   # kept out of the HTML by exclude_patterns
-MATHJAX_CACHE="${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/ttlib-book"
 
 log() { printf '[setup-env] %s\n' "$*"; }
 
@@ -79,28 +78,42 @@ else
     log ".venv up to date (requirements.txt unchanged)"
 fi
 
+# ------------------------------------------------- npm packages, checked by hash
+# npm_tarball NAME VERSION INTEGRITY: the path of NAME-VERSION.tgz in the cache,
+# fetched from the npm registry if it is not there, and checked against its
+# published dist.integrity (sha512) either way.  It runs in $(...): its messages go
+# to stderr, and its exit ends the script (set -e).
+NPM_CACHE="${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/ttlib-book"
+
+tgz_ok() {  # tgz_ok FILE INTEGRITY
+    [[ -f "$1" ]] && [[ "$("$VENV/bin/python" -c '
+import base64, hashlib, sys
+print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()).digest()).decode())
+' "$1")" == "$2" ]]
+}
+
+npm_tarball() {
+    local name="$1" version="$2" integrity="$3"
+    local tgz="$NPM_CACHE/$name-$version.tgz" tmp
+    if ! tgz_ok "$tgz" "$integrity"; then
+        command -v npm >/dev/null || { log "ERROR: npm is needed to fetch $name (apt-get install npm)" >&2; exit 1; }
+        mkdir -p "$NPM_CACHE"
+        log "fetching $name@$version from the npm registry" >&2
+        tmp="$(mktemp -d)"
+        (cd "$tmp" && npm pack "$name@$version" --silent >/dev/null)
+        tgz_ok "$tmp/$name-$version.tgz" "$integrity" \
+            || { log "ERROR: integrity mismatch for $name-$version.tgz" >&2; rm -rf "$tmp"; exit 1; }
+        mv "$tmp/$name-$version.tgz" "$tgz"
+        rm -rf "$tmp"
+    fi
+    echo "$tgz"
+}
+
 # ------------------------------------------------------------- 2. MathJax
 if [[ -f "$MATHJAX_DEST/tex-chtml.js" && "$(cat "$MATHJAX_STAMP" 2>/dev/null || true)" == "mathjax@$MATHJAX_VERSION $MATHJAX_INTEGRITY" ]]; then
     log "MathJax $MATHJAX_VERSION already in _vendor/mathjax"
 else
-    command -v npm >/dev/null || { log "ERROR: npm is needed to fetch MathJax (apt-get install npm)"; exit 1; }
-    mkdir -p "$MATHJAX_CACHE"
-    tgz="$MATHJAX_CACHE/mathjax-$MATHJAX_VERSION.tgz"
-    check_tgz() {
-        [[ -f "$1" ]] && [[ "$("$VENV/bin/python" -c '
-import base64, hashlib, sys
-print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()).digest()).decode())
-' "$1")" == "$MATHJAX_INTEGRITY" ]]
-    }
-    if ! check_tgz "$tgz"; then
-        log "fetching mathjax@$MATHJAX_VERSION from the npm registry"
-        tmp="$(mktemp -d)"
-        (cd "$tmp" && npm pack "mathjax@$MATHJAX_VERSION" --silent >/dev/null)
-        check_tgz "$tmp/mathjax-$MATHJAX_VERSION.tgz" \
-            || { log "ERROR: integrity mismatch for mathjax-$MATHJAX_VERSION.tgz"; rm -rf "$tmp"; exit 1; }
-        mv "$tmp/mathjax-$MATHJAX_VERSION.tgz" "$tgz"
-        rm -rf "$tmp"
-    fi
+    tgz="$(npm_tarball mathjax "$MATHJAX_VERSION" "$MATHJAX_INTEGRITY")"
     log "unpacking MathJax $MATHJAX_VERSION es5/ into _vendor/mathjax"
     tmp="$(mktemp -d)"
     tar -xzf "$tgz" -C "$tmp" package/es5 package/LICENSE
@@ -123,36 +136,18 @@ PLOTLY_JS_VERSION="4.1.1"
 PLOTLY_JS_INTEGRITY="sha512-4Jg6n9FKcn5WBuqHESZmueEBYOLjGlsz8ivzMCl03WCX+GAAOgIALvdONwIi54JDMq0tkxbu+vs5Yj7QSPQtgg=="
 PLOTLY_JS_DEST="$ROOT/_vendor/plotly"
 PLOTLY_JS_STAMP="$ROOT/_vendor/.plotly.stamp"   # kept out of the HTML by exclude_patterns
-PLOTLY_JS_CACHE="${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/ttlib-book"
 
 if [[ -f "$PLOTLY_JS_DEST/plotly.min.js" && "$(cat "$PLOTLY_JS_STAMP" 2>/dev/null || true)" == "plotly.js-dist-min@$PLOTLY_JS_VERSION $PLOTLY_JS_INTEGRITY" ]]; then
     log "plotly.js $PLOTLY_JS_VERSION already in _vendor/plotly"
 else
-    command -v npm >/dev/null || { log "ERROR: npm is needed to fetch plotly.js (apt-get install npm)"; exit 1; }
-    mkdir -p "$PLOTLY_JS_CACHE"
-    ptgz="$PLOTLY_JS_CACHE/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz"
-    plotly_tgz_ok() {
-        [[ -f "$1" ]] && [[ "$("$VENV/bin/python" -c '
-import base64, hashlib, sys
-print("sha512-" + base64.b64encode(hashlib.sha512(open(sys.argv[1], "rb").read()).digest()).decode())
-' "$1")" == "$PLOTLY_JS_INTEGRITY" ]]
-    }
-    if ! plotly_tgz_ok "$ptgz"; then
-        log "fetching plotly.js-dist-min@$PLOTLY_JS_VERSION from the npm registry"
-        ptmp="$(mktemp -d)"
-        (cd "$ptmp" && npm pack "plotly.js-dist-min@$PLOTLY_JS_VERSION" --silent >/dev/null)
-        plotly_tgz_ok "$ptmp/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz" \
-            || { log "ERROR: integrity mismatch for plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz"; rm -rf "$ptmp"; exit 1; }
-        mv "$ptmp/plotly.js-dist-min-$PLOTLY_JS_VERSION.tgz" "$ptgz"
-        rm -rf "$ptmp"
-    fi
+    tgz="$(npm_tarball plotly.js-dist-min "$PLOTLY_JS_VERSION" "$PLOTLY_JS_INTEGRITY")"
     log "unpacking plotly.js $PLOTLY_JS_VERSION into _vendor/plotly"
-    ptmp="$(mktemp -d)"
-    tar -xzf "$ptgz" -C "$ptmp" package/plotly.min.js package/LICENSE
+    tmp="$(mktemp -d)"
+    tar -xzf "$tgz" -C "$tmp" package/plotly.min.js package/LICENSE
     rm -rf "$PLOTLY_JS_DEST"
     mkdir -p "$PLOTLY_JS_DEST"
-    cp "$ptmp/package/plotly.min.js" "$PLOTLY_JS_DEST/plotly.min.js"
-    cp "$ptmp/package/LICENSE" "$PLOTLY_JS_DEST/LICENSE"
-    rm -rf "$ptmp"
+    cp "$tmp/package/plotly.min.js" "$PLOTLY_JS_DEST/plotly.min.js"
+    cp "$tmp/package/LICENSE" "$PLOTLY_JS_DEST/LICENSE"
+    rm -rf "$tmp"
     echo "plotly.js-dist-min@$PLOTLY_JS_VERSION $PLOTLY_JS_INTEGRITY" > "$PLOTLY_JS_STAMP"
 fi
