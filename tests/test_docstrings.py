@@ -171,8 +171,9 @@ CALLABLES = public_callables(public_modules())
 def test_the_walk_finds_the_api():
     """The walk sees every module and the callables re-exported by the packages, lru_cache'd ones too."""
     names = set(CALLABLES)
-    for expected in ("ttlib.top.TippeTop", "ttlib.top.TippeTop.from_ratios", "ttlib.stability.tumbling_rates",
-                     "ttlib.stability.vertical_spin_characteristic",      # an lru_cache wrapper
+    for expected in ("ttlib.top.TippeTop", "ttlib.top.TippeTop.from_ratios",
+                     "ttlib.stability.precessions.tumbling_rates",       # through the stability package
+                     "ttlib.stability.vertical_spins.vertical_spin_characteristic",  # an lru_cache wrapper
                      "ttlib.atlas.surface.minimal_surface",               # through the atlas package
                      "ttlib.lagrange.special.spherical_pendulum",         # also a method of LagrangeTop
                      "ttlib.simulation.Trajectory.nutation_count"):       # a method
