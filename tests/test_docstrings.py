@@ -176,7 +176,7 @@ def test_the_walk_finds_the_api():
                      "ttlib.stability.vertical_spins.vertical_spin_characteristic",  # an lru_cache wrapper
                      "ttlib.atlas.surface.minimal_surface",               # through the atlas package
                      "ttlib.lagrange.special.spherical_pendulum",         # also a method of LagrangeTop
-                     "ttlib.simulation.Trajectory.nutation_count"):       # a method
+                     "ttlib.simulation.trajectory.Trajectory.nutation_count"):  # a method
         assert expected in names
     assert len(CALLABLES) > 250
 
