@@ -36,8 +36,8 @@ The package, one subject per module:
 """
 from .derivatives import V_theta_complex, d2V_dz2, dV_dtheta, dV_dz, h_ratio  # noqa: F401 - the public API
 from .formulas import (  # noqa: F401
-    RATIO_TOL, V, V_coefficients, V_core, V_from_n_form, V_theta, g_coeff, g_core, n_form, quadratic_coefficients,
-    vertical_ratio,
+    RATIO_TOL, TopConstants, V, V_coefficients, V_core, V_from_n_form, V_theta, g_coeff, g_core, n_form,
+    quadratic_coefficients, top_constants, vertical_ratio,
 )
 from .grids import ATLAS_GRID, GRIDS, THETA_GRID, V_on_grid, grid_coefficients, theta_grid  # noqa: F401
 
@@ -45,5 +45,5 @@ __all__ = [
     "g_coeff", "V", "V_theta", "V_coefficients", "vertical_ratio", "THETA_GRID", "RATIO_TOL",
     "V_theta_complex", "dV_dtheta", "h_ratio", "dV_dz", "d2V_dz2", "ATLAS_GRID", "GRIDS", "theta_grid",
     "g_core", "V_core", "n_form", "V_from_n_form", "quadratic_coefficients", "grid_coefficients",
-    "V_on_grid",
+    "V_on_grid", "TopConstants", "top_constants",
 ]

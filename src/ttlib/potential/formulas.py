@@ -1,7 +1,8 @@
 r"""The formulas of the potential: g, V (in z and in θ), the vertical ratios, V's quadratic form and its N form."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from types import SimpleNamespace
+from typing import TYPE_CHECKING, Any, Callable, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -12,21 +13,87 @@ from ..validation import check_finite, check_pole, check_z
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
-__all__ = ["RATIO_TOL", "g_core", "g_coeff", "V", "V_core", "V_theta", "vertical_ratio", "V_coefficients",
-           "quadratic_coefficients", "n_form", "V_from_n_form"]
+__all__ = ["RATIO_TOL", "TopConstants", "top_constants", "g_core", "g_coeff", "V", "V_core", "V_theta",
+           "vertical_ratio", "V_coefficients", "quadratic_coefficients", "n_form", "V_from_n_form"]
 
 
 #: relative tolerance for "N(±1) = 0" (the ratio D/λ is on a vertical-rotation line)
 RATIO_TOL = 1e-12
 
 
-def g_core(top: "TippeTop", z):
-    r""":math:`g(z)` of :func:`g_coeff` without validation, in the floating type of ``z`` (also ``numpy.longdouble``).
+class TopConstants(NamedTuple):
+    r"""The constants of a top that g and V use, in one arithmetic (floats, numpy arrays, mpmath numbers).
+
+    :func:`g_core` and :func:`V_core` take them in place of the top, so that the one
+    formula of g and of V is also evaluated in other arithmetic, e.g. in 40 digits for the
+    period quadratures (:func:`ttlib.separation.nutation_period`).
+
+    Attributes
+    ----------
+    alpha : number
+        α [-].
+    I1, I3 : number
+        Moments of inertia [kg m²].
+    beta, gamma : number
+        :math:`\beta = mR^2/I_3`, :math:`\gamma = I_1/I_3` [-].
+    mR2 : number
+        :math:`mR^2` [kg m²].
+    mgR : number
+        :math:`mgR` [J].
+    """
+
+    alpha: Any
+    I1: Any
+    I3: Any
+    beta: Any
+    gamma: Any
+    mR2: Any
+    mgR: Any
+
+
+def top_constants(top: "TippeTop", convert: Callable[[float], Any] = float) -> TopConstants:
+    r"""The constants of :class:`TopConstants` in the arithmetic of ``convert``.
+
+    m, R, α, I1, I3 and g are converted; β, γ and mgR are computed from them by the
+    formulas of :class:`ttlib.top.TippeTop` (its properties), :math:`mR^2` as ``m * R**2``.
+    With ``convert=float`` they equal the top's own values.
 
     Parameters
     ----------
     top : TippeTop
-    z : array_like
+        The top's parameters.
+    convert : callable, optional
+        A number type, e.g. ``mpmath.mpf`` (within the working precision wanted); default ``float``.
+
+    Returns
+    -------
+    TopConstants
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> top_constants(top).beta == top.beta
+    True
+    >>> with mpmath.workdps(40):
+    ...     c = top_constants(top, mpmath.mpf)
+    >>> type(c.gamma).__name__, abs(float(c.gamma) - top.gamma) < 1e-16
+    ('mpf', True)
+    """
+    p = SimpleNamespace(**{k: convert(getattr(top, k)) for k in ("m", "R", "alpha", "I1", "I3", "g")})
+    cls = type(top)
+    return TopConstants(alpha=p.alpha, I1=p.I1, I3=p.I3, beta=cls.beta.fget(p), gamma=cls.gamma.fget(p),
+                        mR2=p.m * p.R**2, mgR=cls.mgR.fget(p))
+
+
+def g_core(top: "TippeTop | TopConstants", z):
+    r""":math:`g(z)` of :func:`g_coeff` without validation, in the arithmetic of ``z`` (also ``numpy.longdouble``).
+
+    Parameters
+    ----------
+    top : TippeTop or TopConstants
+        The top, or its constants in another arithmetic (:func:`top_constants`, e.g. mpmath).
+    z : array_like or number
         :math:`\cos\theta`, not checked.
 
     Returns
@@ -113,40 +180,63 @@ def V(top: "TippeTop", z: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:
     return out[()] if out.ndim == 0 else out
 
 
-def V_core(top: "TippeTop", z: NDArray, s2: NDArray, D: NDArray, lam: NDArray) -> NDArray:
-    r"""V without validation, from z and :math:`s^2 = 1 - z^2`, in the floating type of ``z`` (also ``numpy.longdouble``).
+def V_core(top: "TippeTop | TopConstants", z, s2, D, lam, sqrt: Callable = np.sqrt):
+    r"""V without validation, from z and :math:`s^2 = 1 - z^2`, in the arithmetic of its arguments.
 
     ``s2`` is given separately because near the poles :math:`\sin^2\theta` is accurate
-    where :math:`1 - \cos^2\theta` is not.  At ``s2 == 0`` the pole limit of :func:`V`.
+    where :math:`1 - \cos^2\theta` is not.  With a :class:`~ttlib.top.TippeTop`, the
+    arguments are numpy arrays of one shape, evaluated in the floating type of ``z``
+    (also ``numpy.longdouble``), and at ``s2 == 0`` V is the pole limit of :func:`V`.
+    With :class:`TopConstants` (:func:`top_constants`) the same formula is evaluated in
+    their arithmetic (e.g. mpmath numbers, with ``sqrt=mpmath.sqrt``), for ``s2 > 0``.
 
     Parameters
     ----------
-    top : TippeTop
-    z, s2 : ndarray
+    top : TippeTop or TopConstants
+        The top, or its constants in another arithmetic.
+    z, s2 : ndarray or number
         :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
-    D, lam : ndarray
+    D, lam : ndarray or number
         Routh's and Jellett's integrals [kg m²/s], the shape of ``z``.
+    sqrt : callable, optional
+        The square root of the arithmetic; default ``numpy.sqrt``.
 
     Returns
     -------
-    ndarray
+    ndarray or number
         V [J], the shape of ``z``.
+
+    Examples
+    --------
+    In 40 digits with mpmath, V agrees with the double-precision value:
+
+    >>> import mpmath
+    >>> import numpy as np
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> with mpmath.workdps(40):
+    ...     th = mpmath.mpf(1)
+    ...     v = V_core(top_constants(top, mpmath.mpf), mpmath.cos(th), mpmath.sin(th) ** 2,
+    ...                mpmath.mpf(1e-4), mpmath.mpf(2e-4), sqrt=mpmath.sqrt)
+    >>> bool(abs(float(v) - V(top, np.cos(1.0), 1e-4, 2e-4)) < 1e-15 * float(v))
+    True
     """
-    one = np.ones_like(z)
-    al, I1, I3 = top.alpha * one, top.I1 * one, top.I3 * one
-    beta, gamma = top.beta * one, top.gamma * one
-    A = al - z
-    d = gamma + beta * A**2 + beta * gamma * s2
-    w3 = D / (I3 * np.sqrt(d))
-    N = lam + A * I3 * w3
-    mR2 = top.m * top.R**2 * one
-    pole = s2 == 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        first = (mR2 * A**2 + I1) * N**2 / (I1**2 * s2)
-    on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * I3 * w3))
-    first = np.where(pole, np.where(on_ratio, 0.0, np.inf), first)
-    return top.mgR * one * (1.0 - al * z) + 0.5 * (
-        first + 2.0 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2)
+    numeric = not isinstance(top, TopConstants)
+    if numeric:
+        one = np.ones_like(z)
+        c = TopConstants(*(x * one for x in top_constants(top)))
+    else:
+        c = top
+    A = c.alpha - z
+    d = c.gamma + c.beta * A**2 + c.beta * c.gamma * s2
+    w3 = D / (c.I3 * sqrt(d))
+    N = lam + A * c.I3 * w3
+    with np.errstate(divide="ignore", invalid="ignore"):   # numpy: not finite at s2 == 0, replaced below
+        first = (c.mR2 * A**2 + c.I1) * N**2 / (c.I1**2 * s2)
+    if numeric:
+        on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * c.I3 * w3))
+        first = np.where(s2 == 0.0, np.where(on_ratio, 0.0, np.inf), first)
+    return c.mgR * (1.0 - c.alpha * z) + 0.5 * (
+        first + 2.0 * c.mR2 * A * w3 * N / c.I1 + (c.mR2 * s2 + c.I3) * w3**2)
 
 
 def V_theta(top: "TippeTop", theta: ArrayLike, D: ArrayLike, lam: ArrayLike) -> NDArray:

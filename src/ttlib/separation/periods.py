@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import quad
 
 from ..integrals import routh_d
+from ..potential import V_core, g_core, top_constants
 from .turning import turning_points
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -93,21 +94,11 @@ def _quad_integrand(top, D, lam, E, th1, th2):
     the integrand (for the advances of φ and ψ).
     """
     with mpmath.workdps(MP_DPS):
-        m, R, al, I1, I3, grav = (mpmath.mpf(x) for x in (top.m, top.R, top.alpha, top.I1, top.I3, top.g))
+        const = top_constants(top, mpmath.mpf)
         Dm, lm, Em = mpmath.mpf(D), mpmath.mpf(lam), mpmath.mpf(E)
-        beta, gamma, mR2 = m * R**2 / I3, I1 / I3, m * R**2
-
-        def V_mp(th):
-            z, s2 = mpmath.cos(th), mpmath.sin(th) ** 2
-            A = al - z
-            d = gamma + beta * A**2 + beta * gamma * s2
-            w3 = Dm / (I3 * mpmath.sqrt(d))
-            N = lm + A * I3 * w3
-            return m * grav * R * (1 - al * z) + (
-                (mR2 * A**2 + I1) * N**2 / (I1**2 * s2) + 2 * mR2 * A * w3 * N / I1 + (mR2 * s2 + I3) * w3**2) / 2
 
         def gap(th):
-            return Em - V_mp(th)
+            return Em - V_core(const, mpmath.cos(th), mpmath.sin(th) ** 2, Dm, lm, sqrt=mpmath.sqrt)
 
         def polish(th):
             if th <= 0.0 or th >= np.pi:
@@ -124,9 +115,7 @@ def _quad_integrand(top, D, lam, E, th1, th2):
         with mpmath.workdps(MP_DPS):
             uu = mpmath.mpf(u)
             th = c + h * mpmath.sin(uu)
-            z = mpmath.cos(th)
-            gz = I3 * (beta * ((al - z) ** 2 + 1 - z**2) + gamma) / 2
-            val = mpmath.sqrt(gz) * h * mpmath.cos(uu) / mpmath.sqrt(abs(gap(th)))
+            val = mpmath.sqrt(g_core(const, mpmath.cos(th))) * h * mpmath.cos(uu) / mpmath.sqrt(abs(gap(th)))
             out = float(val)
         return out * rate(float(th)) if rate is not None else out
     return f, float(c), float(h)
