@@ -86,6 +86,16 @@ def top_constants(top: "TippeTop", convert: Callable[[float], Any] = float) -> T
                         mR2=p.m * p.R**2, mgR=cls.mgR.fget(p))
 
 
+def _routh_d(top, A, s2):
+    r""":math:`d = \gamma + \beta A^2 + \beta\gamma s^2` (:func:`ttlib.integrals.routh_d`) from :math:`A = \alpha - z` and :math:`s^2`, in their arithmetic."""
+    return top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+
+
+def _gravity(top, z):
+    r"""The potential energy :math:`U = mgR(1 - \alpha z)` [J], in the arithmetic of ``z``."""
+    return top.mgR * (1.0 - top.alpha * z)
+
+
 def g_core(top: "TippeTop | TopConstants", z):
     r""":math:`g(z)` of :func:`g_coeff` without validation, in the arithmetic of ``z`` (also ``numpy.longdouble``).
 
@@ -227,7 +237,7 @@ def V_core(top: "TippeTop | TopConstants", z, s2, D, lam, sqrt: Callable = np.sq
     else:
         c = top
     A = c.alpha - z
-    d = c.gamma + c.beta * A**2 + c.beta * c.gamma * s2
+    d = _routh_d(c, A, s2)
     w3 = D / (c.I3 * sqrt(d))
     N = lam + A * c.I3 * w3
     with np.errstate(divide="ignore", invalid="ignore"):   # numpy: not finite at s2 == 0, replaced below
@@ -235,7 +245,7 @@ def V_core(top: "TippeTop | TopConstants", z, s2, D, lam, sqrt: Callable = np.sq
     if numeric:
         on_ratio = np.abs(N) <= RATIO_TOL * (np.abs(lam) + np.abs(A * c.I3 * w3))
         first = np.where(s2 == 0.0, np.where(on_ratio, 0.0, np.inf), first)
-    return c.mgR * (1.0 - c.alpha * z) + 0.5 * (
+    return _gravity(c, z) + 0.5 * (
         first + 2.0 * c.mR2 * A * w3 * N / c.I1 + (c.mR2 * s2 + c.I3) * w3**2)
 
 
@@ -395,10 +405,10 @@ def n_form(top: "TippeTop", z, s2):
         [J, 1/(kg m²), 1/(kg m²), 1/(kg m²), 1], the broadcast shape.
     """
     A = top.alpha - z
-    d = top.gamma + top.beta * A**2 + top.beta * top.gamma * s2
+    d = _routh_d(top, A, s2)
     mR2 = top.m * top.R**2
     p = 1.0 / (top.I3 * np.sqrt(d))
-    return (top.mgR * (1.0 - top.alpha * z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
+    return (_gravity(top, z), (mR2 * A**2 + top.I1) / (top.I1**2 * s2),
             2.0 * mR2 * A * p / top.I1, (mR2 * s2 + top.I3) * p**2, A / np.sqrt(d))
 
 

@@ -19,6 +19,14 @@ _OPEN = ("(", "[", r"\{", r"\langle", r"\lbrack")
 _CLOSE = (")", "]", r"\}", r"\rangle", r"\rbrack")
 
 
+def _control_word_end(tex: str, i: int) -> int:
+    """The index after the letters of the control word whose backslash is ``tex[i]`` (``i + 1`` if none)."""
+    j = i + 1
+    while j < len(tex) and tex[j].isalpha():
+        j += 1
+    return j
+
+
 def _group(tex: str, i: int) -> tuple[str, int]:
     """The argument starting at ``tex[i]`` (a ``{...}`` group or one token) and the index after it."""
     while i < len(tex) and tex[i] == " ":
@@ -35,9 +43,7 @@ def _group(tex: str, i: int) -> tuple[str, int]:
             j += 1
         return tex[i + 1:j - 1], j
     if tex[i] == "\\":
-        j = i + 1
-        while j < len(tex) and tex[j].isalpha():
-            j += 1
+        j = _control_word_end(tex, i)
         return tex[i:max(j, i + 2)], max(j, i + 2)
     return tex[i], i + 1
 
@@ -71,9 +77,7 @@ def errata_tex_width(tex: str) -> float:
     while i < len(tex):
         c = tex[i]
         if c == "\\":
-            j = i + 1
-            while j < len(tex) and tex[j].isalpha():
-                j += 1
+            j = _control_word_end(tex, i)
             name = tex[i + 1:j] if j > i + 1 else tex[i + 1:i + 2]
             i = j if j > i + 1 else i + 2
             if name in _SPACE:
@@ -127,9 +131,7 @@ def _break_points(tex: str) -> list[tuple[int, int, int, str]]:
     while i < len(tex):
         c = tex[i]
         if c == "\\":
-            j = i + 1
-            while j < len(tex) and tex[j].isalpha():
-                j += 1
+            j = _control_word_end(tex, i)
             tok = tex[i:max(j, i + 2)]
         else:
             tok = c
