@@ -21,11 +21,11 @@ from .errata_appendix import (  # noqa: F401
     errata_plain, errata_reproduced, errata_table,
 )
 from .plotly_figures import BOOK_PLOTLY_SRC, PLOTLY_JS_VERSION, plotly_html  # noqa: F401
-from .tables import dataframe_table, foundations_table  # noqa: F401
+from .tables import COMPACT_STYLES, dataframe_table, foundations_table  # noqa: F401
 from .tex_displays import ERRATA_DISPLAY_EM, errata_tex_width, errata_wrap  # noqa: F401
 
 __all__ = ["errata_table", "errata_tex_width", "errata_wrap", "errata_plain", "errata_cite",
            "errata_place", "errata_overview", "errata_by_section", "errata_formulas",
            "errata_reproduced", "errata_evidence", "errata_counts", "ERRATA_DISPLAY_EM",
-           "foundations_table", "dataframe_table",
+           "foundations_table", "dataframe_table", "COMPACT_STYLES",
            "feasibility_in_K_J", "PLOTLY_JS_VERSION", "BOOK_PLOTLY_SRC", "plotly_html"]
