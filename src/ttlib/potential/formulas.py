@@ -1,8 +1,9 @@
 r"""The formulas of the potential: g, V (in z and in θ), the vertical ratios, V's quadratic form and its N form."""
 from __future__ import annotations
 
+from dataclasses import astuple, dataclass
 from types import SimpleNamespace
-from typing import TYPE_CHECKING, Any, Callable, NamedTuple
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -21,7 +22,8 @@ __all__ = ["RATIO_TOL", "TopConstants", "top_constants", "g_core", "g_coeff", "V
 RATIO_TOL = 1e-12
 
 
-class TopConstants(NamedTuple):
+@dataclass(frozen=True)
+class TopConstants:
     r"""The constants of a top that g and V use, in one arithmetic (floats, numpy arrays, mpmath numbers).
 
     :func:`g_core` and :func:`V_core` take them in place of the top, so that the one
@@ -30,15 +32,15 @@ class TopConstants(NamedTuple):
 
     Attributes
     ----------
-    alpha : number
+    alpha : scalar
         α [-].
-    I1, I3 : number
+    I1, I3 : scalar
         Moments of inertia [kg m²].
-    beta, gamma : number
+    beta, gamma : scalar
         :math:`\beta = mR^2/I_3`, :math:`\gamma = I_1/I_3` [-].
-    mR2 : number
+    mR2 : scalar
         :math:`mR^2` [kg m²].
-    mgR : number
+    mgR : scalar
         :math:`mgR` [J].
     """
 
@@ -103,7 +105,7 @@ def g_core(top: "TippeTop | TopConstants", z):
     ----------
     top : TippeTop or TopConstants
         The top, or its constants in another arithmetic (:func:`top_constants`, e.g. mpmath).
-    z : array_like or number
+    z : array_like or scalar
         :math:`\cos\theta`, not checked.
 
     Returns
@@ -204,16 +206,16 @@ def V_core(top: "TippeTop | TopConstants", z, s2, D, lam, sqrt: Callable = np.sq
     ----------
     top : TippeTop or TopConstants
         The top, or its constants in another arithmetic.
-    z, s2 : ndarray or number
+    z, s2 : ndarray or scalar
         :math:`\cos\theta` and :math:`\sin^2\theta`, of one shape, not checked.
-    D, lam : ndarray or number
+    D, lam : ndarray or scalar
         Routh's and Jellett's integrals [kg m²/s], the shape of ``z``.
     sqrt : callable, optional
         The square root of the arithmetic; default ``numpy.sqrt``.
 
     Returns
     -------
-    ndarray or number
+    ndarray or scalar
         V [J], the shape of ``z``.
 
     Examples
@@ -233,7 +235,7 @@ def V_core(top: "TippeTop | TopConstants", z, s2, D, lam, sqrt: Callable = np.sq
     numeric = not isinstance(top, TopConstants)
     if numeric:
         one = np.ones_like(z)
-        c = TopConstants(*(x * one for x in top_constants(top)))
+        c = TopConstants(*(x * one for x in astuple(top_constants(top))))
     else:
         c = top
     A = c.alpha - z
