@@ -10,7 +10,7 @@ from ttlib.kinematics import body_axis_1, euler_to_vector
 
 from conftest import SLOW_PHASES, euler_states, tops
 
-LAWS = sliding.FRICTION_LAWS
+LAWS = ("viscous", "coulomb")  # the laws with a contact force only (Coulomb-Contensou: tests/test_contensou.py)
 #: a friction coefficient of each law that makes the default top slide visibly (viscous in s/m, Coulomb [-])
 MU = {"viscous": 0.5, "coulomb": 0.1}
 
@@ -164,7 +164,7 @@ def test_kernel_matches_vector_formulas_for_coulomb(data):
 
 @pytest.mark.parametrize("friction", ["dry", "Coulomb", "", None, 3])
 def test_bad_friction_law_rejected(friction):
-    with pytest.raises(ValueError, match=r"^friction must be one of \('viscous', 'coulomb'\), got "):
+    with pytest.raises(ValueError, match=r"^friction must be one of \('viscous', 'coulomb', 'coulomb-contensou'\), got "):
         sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, friction)
 
 

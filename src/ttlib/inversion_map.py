@@ -49,7 +49,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import RK45
 
 from .kinematics import euler_to_vector
-from .sliding import COULOMB_SMOOTHING, SINGULAR_MARGIN, check_friction_law, sliding_kernel
+from .sliding import (COULOMB_SMOOTHING, PATCH_RADIUS, SINGULAR_MARGIN, check_friction_law, check_patch_radius,
+                      sliding_kernel)
 from .validation import check_angle, check_real
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -159,9 +160,9 @@ def _rk_sum(coef: NDArray, K: NDArray, out: NDArray, tmp: NDArray) -> NDArray:
     return out
 
 
-def _batch_kernel(top: "TippeTop", mu: NDArray, friction: str, eps: float):
+def _batch_kernel(top: "TippeTop", mu: NDArray, friction: str, eps: float, patch_radius: float = PATCH_RADIUS):
     """sliding_kernel on the 8 rows of _ROWS (b1 and s, which the outcomes do not need, held at zero)."""
-    f = sliding_kernel(top, mu, friction, eps)
+    f = sliding_kernel(top, mu, friction, eps, patch_radius)
     zero = np.zeros(mu.size)
 
     def g(Y):
@@ -190,7 +191,8 @@ def _hermite_root(y0: NDArray, d0: NDArray, y1: NDArray, d1: NDArray, h: NDArray
 
 
 def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction: str = "viscous", *,
-                     eps: float = COULOMB_SMOOTHING, theta0: float = 0.1, t_end: float = 10.0,
+                     eps: float = COULOMB_SMOOTHING, patch_radius: float = PATCH_RADIUS,
+                     theta0: float = 0.1, t_end: float = 10.0,
                      rtol: float = 1e-8, atol: float = 1e-10, first_step: float = 1e-4,
                      max_steps: int = 1_000_000) -> SlidingOutcomes:
     r"""Integrate many sliding runs at once and classify how each ends.
@@ -211,10 +213,12 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     mu : array_like
         Friction coefficients, ≥ 0 and finite ([s/m] viscous, [-] Coulomb);
         broadcast with ``omega3`` to the shape S of the batch.
-    friction : {"viscous", "coulomb"}, optional
+    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
         The friction law (see :mod:`ttlib.sliding`); default ``"viscous"``.
     eps : float, optional
-        Smoothing speed of the Coulomb law [m/s], > 0.
+        Smoothing speed of the Coulomb laws [m/s], > 0.
+    patch_radius : float, optional
+        Contact-patch radius [m] of ``"coulomb-contensou"``, >= 0.
     theta0 : float, optional
         Initial inclination [rad], in (0, π); default 0.1.
     t_end : float, optional
@@ -236,7 +240,7 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     Raises
     ------
     ValueError
-        If ``friction``, ``eps``, ``theta0``, ``t_end``, ``rtol``, ``atol``,
+        If ``friction``, ``eps``, ``patch_radius``, ``theta0``, ``t_end``, ``rtol``, ``atol``,
         ``first_step`` or ``max_steps`` breaks its condition; if ``omega3`` is
         not finite or ``mu`` not finite and ≥ 0; if the two do not broadcast.
         (Every run can start: with the axis and the contact point at rest
@@ -265,6 +269,7 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     True
     """
     friction, eps = check_friction_law(friction, eps)
+    patch_radius = check_patch_radius(patch_radius)
     theta0 = check_angle("theta0", theta0)
     t_end = check_real("t_end", t_end)
     if not t_end > 0.0:
@@ -289,7 +294,7 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     n = w3.size
 
     X = _initial_states(top, theta0, w3)
-    f = _batch_kernel(top, mus, friction, eps)
+    f = _batch_kernel(top, mus, friction, eps, patch_radius)
     # with the axis at rest and the contact at rest, g_n(0) = m g / c(0) > 0 and c(0) >= 1: every run can start
     dx, gn, fac = f(X)
     dx = np.array(dx)
@@ -378,7 +383,7 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
             idx, t, h, X = idx[keep], t[keep], h[keep], X[:, keep]
             g_old, c_old = g_old[keep], c_old[keep]
             K = np.ascontiguousarray(K[:, :, keep])
-            f = _batch_kernel(top, mus[idx], friction, eps)
+            f = _batch_kernel(top, mus[idx], friction, eps, patch_radius)
 
     theta_max = np.arccos(np.clip(zmin, -1.0, 1.0))
     return SlidingOutcomes(
@@ -404,7 +409,7 @@ def inversion_map(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction: s
         The friction law; default ``"viscous"``.
     **kwargs
         Passed to :func:`sliding_outcomes` (``eps``, ``theta0``, ``t_end``,
-        ``rtol``, ``atol``, ``first_step``, ``max_steps``).
+        ``patch_radius``, ``rtol``, ``atol``, ``first_step``, ``max_steps``).
 
     Returns
     -------

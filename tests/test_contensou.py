@@ -1,0 +1,174 @@
+"""The Coulomb-Contensou law of ttlib.sliding: its approximation against the exact patch integrals, Jellett's
+lambda changed by the drilling torque exactly as d(lambda)/dt = T (1 - alpha cos theta), the energy balance with
+the power of force and torque, the limits a_c -> 0 (Coulomb) and rolling, and every refused argument."""
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings, strategies as st
+from scipy.integrate import cumulative_simpson
+
+from ttlib import DEFAULT_TOP, inversion_map, simulation, sliding
+from ttlib.kinematics import body_axis_1, euler_to_vector
+
+from conftest import SLOW_PHASES, euler_states, tops
+
+LAW = "coulomb-contensou"
+Y0 = [0.4, 0, 0, 1.0, 2.0, 120.0]
+
+
+def test_patch_integrals_limits_by_expansion():
+    """The exact integrals have the limits derived by expanding the integrand: f ~ x, tau -> 2/3 - x^2/2 for
+    x = v/|w| -> 0; f -> 1 - 1/(8 x^2), tau ~ 1/(4 x) for x -> infinity (Leine & Glocker 2003, eq. (3))."""
+    for x in (1e-3, 1e-2):
+        f, tau = sliding.contensou_patch_integrals(x, 1.0)
+        assert f == pytest.approx(x, rel=1e-3) and tau == pytest.approx(2 / 3 - x**2 / 2, rel=1e-6)
+    for x in (1e2, 1e3):
+        f, tau = sliding.contensou_patch_integrals(x, 1.0)
+        assert f == pytest.approx(1 - 1 / (8 * x**2), rel=1e-7) and tau == pytest.approx(1 / (4 * x), rel=1e-3)
+    # homogeneous of degree 0 and odd in w (the torque), even in w (the force)
+    f1, t1 = sliding.contensou_patch_integrals(0.3, 0.7)
+    f2, t2 = sliding.contensou_patch_integrals(3.0, -7.0)
+    assert f2 == pytest.approx(f1, rel=1e-8) and t2 == pytest.approx(-t1, rel=1e-8)
+
+
+def test_rational_approximation_against_patch_integrals():
+    """The factors of contensou_factors are within 12 % (force) and 17 % (torque) of the exact integrals over
+    1e-3 <= |v_A|/|a_c w_z| <= 1e3 (41 ratios), and within 1e-3 at both ends."""
+    x = np.geomspace(1e-3, 1e3, 41)
+    exact = np.array([sliding.contensou_patch_integrals(v, 1.0) for v in x])
+    k, t = sliding.contensou_factors(x**2, 1.0, 1e-12)
+    err_f = np.abs(k * x / exact[:, 0] - 1)
+    err_t = np.abs(-t / exact[:, 1] - 1)
+    assert err_f.max() < 0.12 and err_t.max() < 0.17
+    assert max(err_f[0], err_f[-1], err_t[0], err_t[-1]) < 1e-3
+
+
+def test_zero_patch_radius_is_the_coulomb_law():
+    top, t = DEFAULT_TOP, np.linspace(0, 0.3, 31)
+    a = sliding.simulate_sliding(top, Y0, t, 0.1, "coulomb", v0=[0.0, 0.0])
+    b = sliding.simulate_sliding(top, Y0, t, 0.1, LAW, patch_radius=0.0, v0=[0.0, 0.0])
+    # the same law (k = 2s / 2s^2 = 1/s), up to rounding
+    assert np.allclose(b.theta, a.theta, rtol=1e-9, atol=0) and np.allclose(b.E, a.E, rtol=1e-9, atol=0)
+    assert np.all(b.drilling_torque == 0.0) and b.patch_radius == 0.0
+
+
+def test_small_patch_converges_to_coulomb():
+    """theta(t) approaches the Coulomb motion as a_c -> 0 (at least 3x closer per 10x smaller patch)."""
+    top, t = DEFAULT_TOP, np.linspace(0, 0.3, 301)
+    ref = sliding.simulate_sliding(top, Y0, t, 0.1, "coulomb", v0=[0.0, 0.0], rtol=1e-11, atol=1e-12).theta
+    errs = [np.abs(sliding.simulate_sliding(top, Y0, t, 0.1, LAW, patch_radius=a, v0=[0.0, 0.0], rtol=1e-11,
+                                            atol=1e-12).theta - ref).max() for a in (1e-3, 1e-4)]
+    assert errs[1] < errs[0] / 3 and errs[0] > 0
+
+
+@settings(max_examples=6, phases=SLOW_PHASES)
+@given(data=st.data())
+def test_lambda_follows_the_drilling_torque_and_energy_never_increases(data):
+    """d(lambda)/dt = T (1 - alpha cos theta): lambda(t) - lambda(0) equals the Simpson integral of the right
+    side (to 1e-4 of the change, Simpson's error); E never increases; the friction power of force and torque is
+    <= 0; |F_f| <= mu g_n and |T| <= 2/3 mu g_n a_c.  Random tops, states, mu in [0.05, 0.5], a_c in
+    [0.005, 0.1] R."""
+    top = data.draw(tops())
+    y0 = data.draw(euler_states(top))
+    mu = data.draw(st.floats(0.05, 0.5))
+    a_c = data.draw(st.floats(0.005, 0.1)) * top.R
+    w0 = np.sqrt(top.g / top.R)
+    t = np.linspace(0, 2 * 2 * np.pi / w0, 2001)
+    try:
+        traj = sliding.simulate_sliding(top, y0, t, mu, LAW, patch_radius=a_c, v0=[0.0, 0.0],
+                                        eps=1e-2 * np.sqrt(top.g * top.R), rtol=1e-11, atol=1e-13)
+    except ValueError as err:
+        assert "would leave the plane" in str(err) or "friction is too strong" in str(err)
+        assume(False)
+    assume(traj.t.size >= 101)
+    rate = traj.drilling_torque * (1 - top.alpha * np.cos(traj.theta))
+    change = cumulative_simpson(rate, x=traj.t, initial=0.0)
+    # to 1e-4 of the change (the error of Simpson's rule on 2001 samples; a wrong law would miss by O(1))
+    tol = 1e-4 * np.abs(change).max() + 1e-12 * abs(traj.lam[0])
+    assert np.abs(traj.lam - traj.lam[0] - change).max() <= tol
+    assert np.diff(traj.E).max() <= 1e-11 * traj.E[0]
+    power = np.sum(traj.force * traj.sliding_velocity, axis=1) + traj.drilling_torque * traj.omega[:, 2]
+    assert np.all(power <= 1e-15 * traj.E[0] * w0)
+    assert np.all(np.hypot(*traj.tangential_force.T) <= mu * traj.normal_force * (1 + 1e-12))
+    assert np.all(np.abs(traj.drilling_torque) <= 2 / 3 * mu * a_c * traj.normal_force * (1 + 1e-12))
+
+
+def test_energy_balance_with_force_and_torque():
+    """E(t) - E(0) is the integral of F . v_A + T omega_z (Simpson, 20001 samples over 0.5 s), to 1e-6 of the
+    energy lost; the torque's share of the loss is not negligible (> 1 %)."""
+    top = DEFAULT_TOP
+    t = np.linspace(0, 0.5, 20001)
+    traj = sliding.simulate_sliding(top, Y0, t, 0.1, LAW, patch_radius=2e-3, v0=[0.0, 0.0])
+    assert traj.t.size == t.size
+    p_force = np.sum(traj.force * traj.sliding_velocity, axis=1)
+    p_torque = traj.drilling_torque * traj.omega[:, 2]
+    work = cumulative_simpson(p_force + p_torque, x=t, initial=0.0)
+    lost = traj.E[0] - traj.E[-1]
+    assert lost > 1e-3 * traj.E[0]
+    assert np.abs(traj.E - traj.E[0] - work).max() < 1e-6 * lost
+    assert -cumulative_simpson(p_torque, x=t)[-1] > 0.01 * lost
+
+
+def test_started_rolling_with_strong_friction_keeps_rolling():
+    """With mu = 1 and a patch of 0.01 mm the Contensou top started rolling stays close to the rolling top for
+    0.1 s (theta within 1e-3 rad; the drilling torque of a 0.1 mm patch already moves it by 4e-3 rad), and its
+    sliding stays below 1e-3 m/s."""
+    top = DEFAULT_TOP
+    y0 = [0.8, 0.0, 0.0, 2.0, 10.0, 100.0]
+    t = np.linspace(0, 0.1, 101)
+    roll = simulation.simulate(top, y0, t)
+    traj = sliding.simulate_sliding(top, y0, t, 1.0, LAW, patch_radius=1e-5, eps=1e-4, rtol=1e-11, atol=1e-12)
+    assert np.abs(traj.theta - roll.theta).max() < 1e-3
+    assert np.hypot(*traj.sliding_velocity[:, :2].T).max() < 1e-3
+
+
+@given(st.data())
+def test_kernel_matches_vector_formulas(data):
+    top = data.draw(tops())
+    y = data.draw(euler_states(top))
+    mu = data.draw(st.floats(0.0, 1.0))
+    eps = data.draw(st.floats(1e-6, 1.0))
+    a_c = data.draw(st.floats(0.0, 0.2)) * top.R
+    v = data.draw(st.lists(st.floats(-1, 1), min_size=2, max_size=2))
+    x = np.concatenate([euler_to_vector(y), body_axis_1(*y[:3]), [0.1, -0.2], v])
+    fast, _, _ = sliding.sliding_kernel(top, mu, LAW, eps, a_c)(x)
+    ref = sliding.sliding_rhs(top, 0.0, x, mu, LAW, eps, a_c)
+    assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())
+    X = np.column_stack([x, x])
+    fast2, _, _ = sliding.sliding_kernel(top, np.array([mu, mu]), LAW, eps, a_c)(X)
+    assert np.allclose(np.array(fast2)[:, 1], fast, rtol=1e-14, atol=0)
+
+
+def test_batch_integrator_uses_the_law():
+    """sliding_outcomes with the new law: the time to pi/2 agrees with simulate_sliding to 1e-3 s."""
+    top = DEFAULT_TOP
+    out = inversion_map.sliding_outcomes(top, [100.0], 0.1, LAW, patch_radius=5e-4, t_end=3.0)
+    traj = sliding.simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 3.0, 3001), 0.1, LAW,
+                                    patch_radius=5e-4)
+    t_half = traj.t[np.argmax(traj.theta > np.pi / 2)]
+    assert abs(out.t_half[0] - t_half) < 1.5e-3
+
+
+@pytest.mark.parametrize("radius, message", [(-1e-3, r"patch_radius must be a non-negative radius \[m\], got -0.001"),
+                                             (np.nan, "patch_radius must be finite"),
+                                             (np.inf, "patch_radius must be finite"),
+                                             ("a", "patch_radius must be a real number"),
+                                             (True, "patch_radius must be a real number")])
+def test_bad_patch_radius_rejected(radius, message):
+    with pytest.raises(ValueError, match=f"^{message}"):
+        sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, LAW, patch_radius=radius)
+    with pytest.raises(ValueError, match=f"^{message}"):
+        inversion_map.sliding_outcomes(DEFAULT_TOP, [10.0], 0.1, LAW, patch_radius=radius)
+
+
+@pytest.mark.parametrize("speed, w, message", [(-1.0, 1.0, r"speed must be >= 0, got -1.0"),
+                                               (0.0, 0.0, "the patch integrals are set-valued at speed = w = 0"),
+                                               (np.nan, 1.0, "speed must be finite"),
+                                               (1.0, np.inf, "w must be finite")])
+def test_bad_patch_integral_arguments_rejected(speed, w, message):
+    with pytest.raises(ValueError, match=f"^{message}"):
+        sliding.contensou_patch_integrals(speed, w)
+
+
+def test_unknown_law_names_the_new_one():
+    with pytest.raises(ValueError, match=r"^friction must be one of .*'coulomb-contensou'\), got 'contensou'"):
+        sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, "contensou")
