@@ -37,10 +37,10 @@ __all__ = ["cohen_top", "COHEN_INITIAL_STATE", "COHEN_MU", "COHEN_FIG5A", "COHEN
 COHEN_INITIAL_STATE = (0.1, 0.0, 0.0, 0.0, 0.0, 100.0)
 #: Fig. 5 caption (p. 16): the coefficient of sliding friction of his law (16) [-]
 COHEN_MU = 0.3
-#: θ [rad] read off Fig. 5(a) (p. 16) at t [s]: {t: (lowest, highest) θ of the drawn curve within ±0.02 s},
-#: and the time [s] at which the curve first reaches π/2 (key "t_half")
+#: theta in rad read off Fig. 5(a) (p. 16): for each time t in s the lowest and highest theta of the drawn
+#: curve within 0.02 s of t, and under the key "t_half" the time in s at which the curve first reaches pi/2
 COHEN_FIG5A = {0.5: (0.37, 0.40), 1.0: (1.66, 1.69), 1.5: (2.72, 2.76), 2.0: (2.99, 3.00), "t_half": 0.96}
-#: reading uncertainty of COHEN_FIG5A: θ [rad] and t [s]
+#: the reading uncertainty of the values read off Fig. 5(a): theta in rad, t in s
 COHEN_FIG5A_UNCERTAINTY = {"theta": 0.05, "t": 0.02}
 
 

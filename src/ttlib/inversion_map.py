@@ -213,8 +213,8 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     mu : array_like
         Friction coefficients, ≥ 0 and finite ([s/m] viscous, [-] Coulomb);
         broadcast with ``omega3`` to the shape S of the batch.
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law (see :mod:`ttlib.sliding`); default ``"viscous"``.
+    friction : str, optional
+        The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     eps : float, optional
         Smoothing speed of the Coulomb laws [m/s], > 0.
     patch_radius : float, optional

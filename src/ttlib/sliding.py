@@ -19,6 +19,7 @@ the (horizontal) sliding velocity, with one of three friction laws
     Coulomb's law, smoothed).  The right-hand side stays Lipschitz, and as
     ε → 0 the motion converges to that of the discontinuous law
     (tested against halved ε).  :math:`|F_f| \le \mu g_n` always.
+
 ``"coulomb-contensou"`` (Coulomb friction on a small contact patch)
     Coulomb's law on every element of a circular patch of radius
     :math:`a_c` (``patch_radius``, in m) with uniform pressure
@@ -41,10 +42,11 @@ the (horizontal) sliding velocity, with one of three friction laws
     :math:`\tfrac23\mu g_n a_c`, and the exact first-order slopes
     :math:`F_f \approx -\mu g_n v_A/|w|` for :math:`|v_A| \ll |w|` and
     :math:`T \approx -\mu g_n a_c w/(4|v_A|)` for :math:`|w| \ll |v_A|`; between
-    them it is within a few per cent of the exact integrals
+    them it is within 12 % (force) and 17 % (torque) of the exact integrals
     (:func:`contensou_patch_integrals`; ``tests/test_contensou.py``).  The
     same smoothing speed ε regularises both, and :math:`a_c = 0` is the
     ``"coulomb"`` law exactly.
+
 The equations are
 
 .. math::
@@ -513,8 +515,8 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     mu : float
         Friction coefficient, ``mu >= 0`` (``mu = 0`` is a frictionless
         plane): [s/m] for the viscous law, dimensionless for Coulomb's.
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law; default ``"viscous"``, the paper's.
+    friction : str, optional
+        The friction law, one of :data:`FRICTION_LAWS`; default ``"viscous"``, the paper's.
     eps : float, optional
         Smoothing speed ε [m/s] of the Coulomb laws, ``eps > 0``; default
         :data:`COULOMB_SMOOTHING` (1e-3 m/s).  Unused by the viscous law.
