@@ -28,14 +28,12 @@ the (horizontal) sliding velocity, with one of three friction laws
     Glocker 2003).  The patch integrals give a force antiparallel to
     :math:`v_A` and a drilling torque :math:`T\hat z` about the normal; they
     depend on the ratio of :math:`|v_A|` to :math:`w = a_c\omega_z`.  This
-    module uses the rational approximation (see
-    :func:`contensou_factors`)
+    module uses a rational approximation, with the factors k and t of
+    :func:`contensou_factors`,
 
     .. math::
 
-       F_f = -\frac{\mu g_n\, v_A}{s + \sqrt{w^2+\varepsilon^2}-\varepsilon},\qquad
-       T = -\frac{2}{3}\,\frac{\mu g_n a_c\, w}{\sqrt{w^2+\varepsilon^2} + \tfrac{8}{3}s},
-       \qquad s = \sqrt{|v_A|^2+\varepsilon^2},
+       F_f = -\mu g_n\, k\, v_A,\qquad T = \mu g_n a_c\, t,\qquad s = \sqrt{|v_A|^2+\varepsilon^2},
 
     which has the exact limits of the integrals: Coulomb's force
     :math:`\mu g_n` when the patch does not turn, the pure-spin torque
@@ -271,7 +269,8 @@ def contensou_patch_integrals(speed: float, w: float) -> tuple[float, float]:
     .. math::
 
        f = \frac{1}{\pi}\int_0^1\!\!\int_0^{2\pi}
-           \frac{v - w r\sin\phi}{|\cdot|}\, r\,d\phi\,dr,\qquad
+           \frac{v - w r\sin\phi}{|\cdot|}\, r\,d\phi\,dr,
+
        \tau = \frac{1}{\pi}\int_0^1\!\!\int_0^{2\pi}
            \frac{w r^2 - v r\sin\phi}{|\cdot|}\, r\,d\phi\,dr ,
 
