@@ -55,3 +55,16 @@ def test_bad_arguments_rejected(kw, message):
 def test_bad_mu_rejected():
     with pytest.raises(ValueError, match="^mu must be a finite non-negative number"):
         cohen.rk4_sign_law(cohen.cohen_top(), cohen.COHEN_INITIAL_STATE, -0.3, 1e-3, 0.01)
+
+
+def test_rate_readings_are_bands_consistent_with_his_omega3():
+    """The bands read off Fig. 5(b), (c) are ordered, at the same times as Fig. 5(a), and consistent with his
+    omega_3 = psi_dot + phi_dot cos(theta) conserved by a top with I1 = I3 only up to friction: at theta near pi
+    (t >= 1.5 s) psi_dot - phi_dot lies below the initial spin 100 rad/s."""
+    for read in (cohen.COHEN_FIG5B, cohen.COHEN_FIG5C):
+        assert sorted(read) == sorted(k for k in cohen.COHEN_FIG5A if k != "t_half")
+        assert all(lo < hi for lo, hi in read.values())
+    for t in (1.5, 2.0):
+        theta = np.mean(cohen.COHEN_FIG5A[t])
+        omega3_max = cohen.COHEN_FIG5C[t][1] + cohen.COHEN_FIG5B[t][0] * np.cos(theta)
+        assert abs(omega3_max) < 100.0

@@ -9,7 +9,11 @@ from the caption of his Fig. 5 (p. 16); the readings of his Fig. 5(a) were
 taken from a 400 dpi scan of the paper by locating the axis ticks and the
 centre of the drawn curve column by column (uncertainty: the half-width of
 the drawn line, 0.011 rad, plus the offset of his π line, drawn at 3.10,
-i.e. 0.04 rad).
+i.e. 0.04 rad).  His Fig. 5(b) (φ̇) and 5(c) (ψ̇) oscillate with a period of
+0.06–0.1 s, so they were read as bands: the lowest and highest value of the
+centre of the drawn line within 0.05 s of each time, from the same scan
+(uncertainty: the half-width of the drawn line, 1.8 rad/s, plus the
+calibration of the axis ticks, 1 rad/s).
 
 His symbols map onto :class:`~ttlib.top.TippeTop` as: his sphere radius
 :math:`R` is ``R``, his distance :math:`a` from the sphere's centre to the
@@ -30,7 +34,7 @@ from .top import TippeTop
 from .validation import check_mu, check_real
 
 __all__ = ["cohen_top", "COHEN_INITIAL_STATE", "COHEN_MU", "COHEN_FIG5A", "COHEN_FIG5A_UNCERTAINTY",
-           "rk4_sign_law"]
+           "COHEN_FIG5B", "COHEN_FIG5C", "COHEN_FIG5BC_UNCERTAINTY", "COHEN_FIG5BC_WINDOW", "rk4_sign_law"]
 
 #: Fig. 5 caption (p. 16): theta = 0.1 rad, phi = psi = 0, theta_dot = phi_dot = 0, psi_dot = 100 rad/s
 #: (the book's Euler state (theta, phi, psi, theta_dot, phi_dot, omega3)); the centre of mass at rest
@@ -42,6 +46,15 @@ COHEN_MU = 0.3
 COHEN_FIG5A = {0.5: (0.37, 0.40), 1.0: (1.66, 1.69), 1.5: (2.72, 2.76), 2.0: (2.99, 3.00), "t_half": 0.96}
 #: the reading uncertainty of the values read off Fig. 5(a): theta in rad, t in s
 COHEN_FIG5A_UNCERTAINTY = {"theta": 0.05, "t": 0.02}
+#: φ̇ in rad/s read off Fig. 5(b) (p. 16): for each time t in s the lowest and highest value of the drawn curve
+#: within COHEN_FIG5BC_WINDOW of t (his curves end at t = 2 s)
+COHEN_FIG5B = {0.5: (92.0, 118.0), 1.0: (75.0, 81.0), 1.5: (56.0, 63.0), 2.0: (48.0, 74.0)}
+#: ψ̇ in rad/s read off Fig. 5(c) (p. 16), as COHEN_FIG5B
+COHEN_FIG5C = {0.5: (-20.0, 7.0), 1.0: (-9.0, 1.0), 1.5: (-14.0, -2.0), 2.0: (-19.0, 6.0)}
+#: the reading uncertainty of COHEN_FIG5B and COHEN_FIG5C [rad/s]
+COHEN_FIG5BC_UNCERTAINTY = 3.0
+#: the half-width [s] of the time windows of COHEN_FIG5B and COHEN_FIG5C
+COHEN_FIG5BC_WINDOW = 0.05
 
 
 def cohen_top(g: float = 9.81) -> TippeTop:
