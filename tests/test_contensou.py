@@ -40,6 +40,24 @@ def test_rational_approximation_against_patch_integrals():
     err_t = np.abs(-t / exact[:, 1] - 1)
     assert err_f.max() < 0.12 and err_t.max() < 0.17
     assert max(err_f[0], err_f[-1], err_t[0], err_t[-1]) < 1e-3
+    # the first-order Pade approximant, b = 1 and c = 8/3 from the slopes: three times less accurate
+    pade_f, pade_t = x / (x + 1), (2 / 3) / (1 + 8 / 3 * x)
+    assert 0.40 < np.abs(pade_f / exact[:, 0] - 1).max() < 0.42 and 0.47 < np.abs(pade_t / exact[:, 1] - 1).max() < 0.49
+
+
+def test_first_order_slopes_symbolically():
+    """Expanding Coulomb's law on the patch (radius 1, uniform pressure 1/pi): for v << w the element at
+    (r, phi) slides along e_phi, and v changes its direction by (v . e_r) e_r / (w r), so f ~ x with slope
+    (1/pi) int int cos^2(phi) dr dphi = 1 (b = 1); for w << v the element's velocity turns by w x_1 / v, so
+    tau ~ (1/pi) int int x_1^2 r dr dphi / x = 1/(4 x), and (2/3)/(c x) = 1/(4 x) gives c = 8/3."""
+    import sympy as sp
+    r, phi = sp.symbols("r phi", positive=True)
+    slope_f = sp.integrate(sp.integrate(sp.cos(phi) ** 2 / r * r, (phi, 0, 2 * sp.pi)), (r, 0, 1)) / sp.pi
+    slope_t = sp.integrate(sp.integrate((r * sp.cos(phi)) ** 2 * r, (phi, 0, 2 * sp.pi)), (r, 0, 1)) / sp.pi
+    assert slope_f == 1 and slope_t == sp.Rational(1, 4) and sp.Rational(2, 3) / slope_t == sp.Rational(8, 3)
+    for x in (1e-3, 1e3):   # and the quadrature has these slopes
+        f, tau = sliding.contensou_patch_integrals(x, 1.0)
+        assert (f / x if x < 1 else tau * 4 * x) == pytest.approx(1.0, rel=1e-3)
 
 
 def test_zero_patch_radius_is_the_coulomb_law():

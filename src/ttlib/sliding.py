@@ -211,7 +211,12 @@ def contensou_factors(speed2, w, eps):
     linear term in x, and :math:`|T| \approx \mu g_n a_c/(4x)` as x → ∞; the
     two free coefficients (2 and 2/3) minimise the largest relative error,
     which is below 12 % for the force and 17 % for the torque over
-    :math:`10^{-3} \le x \le 10^3` (``tests/test_contensou.py``).  With
+    :math:`10^{-3} \le x \le 10^3` (``tests/test_contensou.py``).  The
+    first-order Padé approximant of the same integrals (Zhuravlev 1998;
+    Kireenkov 2008), :math:`|F_f| = \mu g_n\, x/(x + 1)` and
+    :math:`|T| = \tfrac23\mu g_n a_c/(1 + \tfrac83 x)`, has the same two
+    slopes and no fitted coefficient, but errs by up to 41 % (force) and
+    48 % (torque) over that range.  With
     :math:`a_c = 0` (w = 0), :math:`k = 1/s`: Coulomb's regularised law
     exactly.  Plain arithmetic: works on floats and on arrays alike.
 
