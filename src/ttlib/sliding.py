@@ -216,7 +216,7 @@ def contensou_factors(speed2, w, eps):
     Kireenkov 2008), :math:`|F_f| = \mu g_n\, x/(x + 1)` and
     :math:`|T| = \tfrac23\mu g_n a_c/(1 + \tfrac83 x)`, has the same two
     slopes and no fitted coefficient, but errs by up to 41 % (force) and
-    48 % (torque) over that range.  With
+    49 % (torque) over that range.  With
     :math:`a_c = 0` (w = 0), :math:`k = 1/s`: Coulomb's regularised law
     exactly.  Plain arithmetic: works on floats and on arrays alike.
 
