@@ -5,7 +5,8 @@ from hypothesis import assume, given, settings, strategies as st
 from scipy.interpolate import CubicHermiteSpline
 
 from ttlib import DEFAULT_TOP, sliding
-from ttlib.inversion_map import INVERTED_THETA, OUTCOMES, inversion_map, sliding_outcomes
+from ttlib.inversion_map import INVERTED_THETA, OUTCOMES, band_map, inversion_map, sliding_outcomes, tops_outcomes
+from ttlib.top import TippeTop
 
 from conftest import SLOW_PHASES, tops
 
@@ -125,3 +126,57 @@ def test_too_many_steps_and_step_underflow_raise():
         sliding_outcomes(DEFAULT_TOP, 100.0, 0.3, t_end=1.0, max_steps=5)
     with pytest.raises(RuntimeError, match=r"^step size underflow in run 0"):
         sliding_outcomes(DEFAULT_TOP, 100.0, 0.3, t_end=1.0, rtol=1e-300, atol=1e-300)
+
+
+def _variant(top, alpha, gamma):
+    return TippeTop(m=top.m, R=top.R, alpha=alpha, I1=gamma * top.I3, I3=top.I3, g=top.g)
+
+
+def test_tops_outcomes_equals_one_top_at_a_time():
+    """Runs of different tops in one batch: each run advances with its own step sizes, so it equals the
+    run of its top alone (to rounding), for both friction laws."""
+    top = DEFAULT_TOP
+    others = [_variant(top, 0.2, 1.1), _variant(top, 0.45, 0.8)]
+    for friction, mu in (("viscous", 0.5), ("coulomb", 0.05)):
+        mixed = tops_outcomes([top, *others], [120.0, 90.0, 150.0], mu, friction, t_end=0.8, eps=1e-2)
+        assert mixed.gamma.tolist() == pytest.approx([0.94, 1.1, 0.8])
+        for k, (t, w3) in enumerate(zip([top, *others], [120.0, 90.0, 150.0])):
+            alone = sliding_outcomes(t, w3, mu, friction, t_end=0.8, eps=1e-2)
+            assert mixed.outcome[k] == alone.outcome and mixed.n_steps[k] == alone.n_steps
+            assert mixed.theta_max[k] == pytest.approx(float(alone.theta_max), rel=1e-12)
+            assert mixed.min_normal_force[k] == pytest.approx(float(alone.min_normal_force), rel=1e-12)
+
+
+def test_band_map_rows_alpha_columns_gamma_against_solve_ivp():
+    """band_map's (alpha, gamma) grid: entry (i, j) is the top with alpha[i], I1 = gamma[j] I3, and its
+    largest theta over a short window agrees with simulate_sliding of that top (to 1e-3 rad)."""
+    top = DEFAULT_TOP
+    alpha, gamma = [0.2, 0.4], [0.8, 1.0, 1.25]
+    grid = band_map(top, alpha, gamma, 120.0, 0.5, t_end=0.6)
+    assert grid.outcome.shape == (2, 3)
+    assert np.allclose(grid.alpha[:, 0], alpha) and np.allclose(grid.gamma[0], gamma)
+    t = np.linspace(0.0, 0.6, 1201)
+    for i, j in ((0, 0), (1, 2)):
+        traj = sliding.simulate_sliding(_variant(top, alpha[i], gamma[j]), [0.1, 0, 0, 0, 0, 120.0], t, 0.5,
+                                        rtol=1e-10, atol=1e-12)
+        assert abs(grid.theta_max[i, j] - traj.theta.max()) < 1e-3
+
+
+def test_tops_outcomes_and_band_map_reject_bad_input():
+    top = DEFAULT_TOP
+    with pytest.raises(ValueError, match=r"^tops must be TippeTop records"):
+        tops_outcomes([top, "not a top"], 100.0, 0.3)
+    with pytest.raises(ValueError, match=r"^tops must be TippeTop records"):
+        tops_outcomes([], 100.0, 0.3)
+    with pytest.raises(ValueError, match=r"^omega3, mu and tops must broadcast together"):
+        tops_outcomes([top, top, top], [100.0, 120.0], 0.3)
+    with pytest.raises(ValueError, match=r"^unknown keyword arguments \['tend'\]"):
+        tops_outcomes(top, 100.0, 0.3, tend=1.0)
+    with pytest.raises(ValueError, match=r"^alpha must be a 1-D array with at least one value"):
+        band_map(top, [], [0.9], 100.0, 0.3)
+    with pytest.raises(ValueError, match=r"^gamma must be a 1-D array with at least one value"):
+        band_map(top, [0.3], [[0.9]], 100.0, 0.3)
+    with pytest.raises(ValueError, match=r"^I3 must not exceed 2\*I1"):
+        band_map(top, [0.3], [0.4], 100.0, 0.3)
+    with pytest.raises(ValueError, match=r"^alpha must be positive"):
+        band_map(top, [-0.3], [0.9], 100.0, 0.3)

@@ -34,6 +34,11 @@ ends with one of the outcomes of :data:`OUTCOMES`:
     the contact condition's factor fell to ``SINGULAR_MARGIN`` of
     :mod:`ttlib.sliding` (Painlevé's paradox) first.
 
+:func:`tops_outcomes` does the same for many tops at once (the parameters
+of the top are arrays in the kernel, one entry per run), and
+:func:`band_map` on a grid of (α, γ = I₁/I₃), the plane of the inversion band
+1 − α < γ < 1 + α.
+
 The crossing times of θ = π/2 and θ = π − 0.1 are found on the cubic Hermite
 interpolant of :math:`\cos\theta = \hat 3_z` over the step (values and
 derivatives :math:`(\omega\times\hat 3)_z` at both ends, error
@@ -41,8 +46,9 @@ derivatives :math:`(\omega\times\hat 3)_z` at both ends, error
 """
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -50,12 +56,11 @@ from scipy.integrate import RK45
 
 from .kinematics import euler_to_vector
 from .sliding import COULOMB_SMOOTHING, SINGULAR_MARGIN, check_friction_law, sliding_kernel
+from .top import TippeTop
 from .validation import check_angle, check_real
 
-if TYPE_CHECKING:  # pragma: no cover
-    from .top import TippeTop
-
-__all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes", "sliding_outcomes", "inversion_map"]
+__all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes", "sliding_outcomes", "inversion_map",
+           "tops_outcomes", "band_map"]
 
 #: the outcomes of a run, by their code (``SlidingOutcomes.outcome``)
 OUTCOMES = ("inverted", "lift-off", "not inverted", "singular")
@@ -81,6 +86,10 @@ class SlidingOutcomes:
         Initial spin [rad/s].
     mu : ndarray, shape S
         Friction coefficient ([s/m] viscous, [-] Coulomb).
+    alpha : ndarray, shape S
+        The top's α of each run [-].
+    gamma : ndarray, shape S
+        The top's γ = I₁/I₃ of each run [-].
     outcome : ndarray, shape S
         Index into :data:`OUTCOMES` (``int8``).
     t_half : ndarray, shape S
@@ -113,6 +122,8 @@ class SlidingOutcomes:
 
     omega3: NDArray
     mu: NDArray
+    alpha: NDArray
+    gamma: NDArray
     outcome: NDArray
     t_half: NDArray
     t_inverted: NDArray
@@ -134,6 +145,23 @@ class SlidingOutcomes:
             Entries of :data:`OUTCOMES`.
         """
         return np.asarray(OUTCOMES)[self.outcome]
+
+
+class _TopArrays:
+    """The parameters of n tops as arrays of shape (n,): what sliding_kernel reads, vectorised over tops."""
+
+    _NAMES = ("m", "R", "alpha", "I1", "I3", "g")
+
+    def __init__(self, **arrays: NDArray) -> None:
+        for name in self._NAMES:
+            setattr(self, name, np.asarray(arrays[name], dtype=float))
+
+    @classmethod
+    def of(cls, tops: Sequence["TippeTop"]) -> "_TopArrays":
+        return cls(**{name: np.array([getattr(t, name) for t in tops], dtype=float) for name in cls._NAMES})
+
+    def take(self, idx: NDArray) -> "_TopArrays":
+        return _TopArrays(**{name: getattr(self, name)[idx] for name in self._NAMES})
 
 
 def _initial_states(top: "TippeTop", theta0: float, omega3: NDArray) -> NDArray:
@@ -264,6 +292,33 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     >>> bool(out.min_normal_force[0] > 0.1 * top.m * top.g)
     True
     """
+    w3, mus, shape = _check_batch(omega3, mu)
+    params = _TopArrays.of([top]).take(np.zeros(w3.size, dtype=int))
+    return _outcomes(params, w3, mus, shape, friction, eps, theta0, t_end, rtol, atol, first_step, max_steps)
+
+
+def _check_batch(omega3: ArrayLike, mu: ArrayLike, *more: NDArray) -> tuple:
+    """omega3, mu (and more arrays) checked, broadcast and flattened; and their common shape."""
+    w3 = np.asarray(omega3, dtype=float)
+    mus = np.asarray(mu, dtype=float)
+    if not np.all(np.isfinite(w3)):
+        raise ValueError("omega3 must be finite")
+    if not (np.all(np.isfinite(mus)) and np.all(mus >= 0.0)):
+        raise ValueError("mu must be finite and non-negative")
+    try:
+        arrays = np.broadcast_arrays(w3, mus, *more)
+    except ValueError:
+        shapes = " and ".join(str(np.shape(a)) for a in (w3, mus, *more))
+        names = "omega3, mu and tops" if more else "omega3 and mu"
+        raise ValueError(f"{names} must broadcast together, got shapes {shapes}") from None
+    shape = arrays[0].shape
+    return (*[a.ravel().copy() for a in arrays], shape)
+
+
+def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, friction: str, eps: float,
+              theta0: float, t_end: float, rtol: float, atol: float, first_step: float,
+              max_steps: int) -> SlidingOutcomes:
+    """The batch integration of the module docstring (arguments validated here, the arrays flat)."""
     friction, eps = check_friction_law(friction, eps)
     theta0 = check_angle("theta0", theta0)
     t_end = check_real("t_end", t_end)
@@ -274,19 +329,8 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
             raise ValueError(f"{name} must be positive, got {val!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)) or max_steps < 1:
         raise ValueError(f"max_steps must be an integer >= 1, got {max_steps!r}")
-    w3 = np.asarray(omega3, dtype=float)
-    mus = np.asarray(mu, dtype=float)
-    if not np.all(np.isfinite(w3)):
-        raise ValueError("omega3 must be finite")
-    if not (np.all(np.isfinite(mus)) and np.all(mus >= 0.0)):
-        raise ValueError("mu must be finite and non-negative")
-    try:
-        w3, mus = np.broadcast_arrays(w3, mus)
-    except ValueError:
-        raise ValueError(f"omega3 and mu must broadcast together, got shapes {w3.shape} and {mus.shape}") from None
-    shape = w3.shape
-    w3, mus = w3.ravel().copy(), mus.ravel().copy()
     n = w3.size
+    top = params
 
     X = _initial_states(top, theta0, w3)
     f = _batch_kernel(top, mus, friction, eps)
@@ -378,11 +422,12 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
             idx, t, h, X = idx[keep], t[keep], h[keep], X[:, keep]
             g_old, c_old = g_old[keep], c_old[keep]
             K = np.ascontiguousarray(K[:, :, keep])
-            f = _batch_kernel(top, mus[idx], friction, eps)
+            f = _batch_kernel(top.take(idx), mus[idx], friction, eps)
 
     theta_max = np.arccos(np.clip(zmin, -1.0, 1.0))
     return SlidingOutcomes(
-        omega3=w3.reshape(shape), mu=mus.reshape(shape), outcome=outcome.reshape(shape),
+        omega3=w3.reshape(shape), mu=mus.reshape(shape), alpha=params.alpha.reshape(shape),
+        gamma=(params.I1 / params.I3).reshape(shape), outcome=outcome.reshape(shape),
         t_half=t_half.reshape(shape), t_inverted=t_inv.reshape(shape), t_stop=t_stop.reshape(shape),
         min_normal_force=gmin.reshape(shape), theta_max=theta_max.reshape(shape), n_steps=steps.reshape(shape),
         friction=friction, eps=eps, theta0=theta0, t_end=t_end)
@@ -431,3 +476,150 @@ def inversion_map(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction: s
         if arr.ndim != 1 or arr.size < 1:
             raise ValueError(f"{name} must be a 1-D array with at least one value, got shape {arr.shape}")
     return sliding_outcomes(top, w3[:, None], mus[None, :], friction, **kwargs)
+
+
+def tops_outcomes(tops: Sequence[TippeTop] | TippeTop, omega3: ArrayLike, mu: ArrayLike,
+                  friction: str = "viscous", **kwargs: Any) -> SlidingOutcomes:
+    r"""Like :func:`sliding_outcomes`, with a top of its own for every run.
+
+    The parameters of the tops enter the vectorised kernel as arrays, one
+    entry per run, so that runs of different tops (and several maps at once)
+    share one batch.
+
+    Parameters
+    ----------
+    tops : TippeTop or array_like of TippeTop
+        The tops; broadcast with ``omega3`` and ``mu`` to the shape S of the
+        batch (an object array or a nested list of :class:`~ttlib.top.TippeTop`).
+    omega3 : array_like
+        Initial spins [rad/s], finite.
+    mu : array_like
+        Friction coefficients, ≥ 0 and finite ([s/m] viscous, [-] Coulomb).
+    friction : {"viscous", "coulomb"}, optional
+        The friction law; default ``"viscous"``.
+    **kwargs
+        Passed on as in :func:`sliding_outcomes` (``eps``, ``theta0``,
+        ``t_end``, ``rtol``, ``atol``, ``first_step``, ``max_steps``).
+
+    Returns
+    -------
+    SlidingOutcomes
+        Shape S; ``alpha`` and ``gamma`` give each run's top.
+
+    Raises
+    ------
+    ValueError
+        If an entry of ``tops`` is not a :class:`~ttlib.top.TippeTop`, if
+        ``tops``, ``omega3`` and ``mu`` do not broadcast, and the errors of
+        :func:`sliding_outcomes`.
+
+    See Also
+    --------
+    band_map : On a grid of (α, γ).
+    sliding_outcomes : One top.
+
+    Examples
+    --------
+    The default top and a top outside the inversion band (γ = 1.4 > 1 + α),
+    both at 100 rad/s and μ = 0.3 s/m:
+
+    >>> from ttlib.top import DEFAULT_TOP as top, TippeTop
+    >>> flat = TippeTop(m=top.m, R=top.R, alpha=top.alpha, I1=1.4 * top.I3, I3=top.I3)
+    >>> out = tops_outcomes([top, flat], 100.0, 0.3, t_end=8.0)
+    >>> out.label().tolist(), out.gamma.round(2).tolist()
+    (['inverted', 'not inverted'], [0.94, 1.4])
+    """
+    if isinstance(tops, TippeTop):
+        objs = np.empty((), dtype=object)
+        objs[()] = tops
+    else:
+        objs = np.asarray(tops, dtype=object)
+    bad = [t for t in objs.ravel() if not isinstance(t, TippeTop)]
+    if bad or objs.size == 0:
+        raise ValueError(f"tops must be TippeTop records (at least one), got {bad[0] if bad else 'none'!r}")
+    index = np.arange(objs.size).reshape(objs.shape)
+    w3, mus, which, shape = _check_batch(omega3, mu, index)
+    params = _TopArrays.of(list(objs.ravel())).take(which)
+    return _outcomes(params, w3, mus, shape, friction, **{**_DEFAULTS, **_check_kwargs(kwargs)})
+
+
+#: the keyword arguments of sliding_outcomes and their defaults
+_DEFAULTS = {name: par.default for name, par in inspect.signature(sliding_outcomes).parameters.items()
+             if par.kind is par.KEYWORD_ONLY}
+
+
+def _check_kwargs(kwargs: dict) -> dict:
+    unknown = sorted(set(kwargs) - set(_DEFAULTS))
+    if unknown:
+        raise ValueError(f"unknown keyword arguments {unknown}: expected some of {sorted(_DEFAULTS)}")
+    return kwargs
+
+
+def band_map(top: TippeTop, alpha: ArrayLike, gamma: ArrayLike, omega3: float, mu: float,
+             friction: str = "viscous", **kwargs: Any) -> SlidingOutcomes:
+    r"""The outcomes on the grid of tops (α[i], γ[j]) at one spin and one friction.
+
+    Each top keeps the mass m, the radius R, the moment :math:`I_3` and g of
+    ``top`` and has :math:`\alpha = ` ``alpha[i]``,
+    :math:`I_1 = \gamma I_3` with γ = ``gamma[j]``.  The inversion band of
+    the sliding top is :math:`1 - \alpha < \gamma < 1 + \alpha`
+    (:mod:`ttlib.asymptotics`).
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top whose m, R, I3, g are kept.
+    alpha : array_like, shape (P,)
+        Offsets of the centre of mass in units of R [-], each > 0.
+    gamma : array_like, shape (Q,)
+        Ratios :math:`I_1/I_3` [-], each ≥ 1/2 (a rigid body has
+        :math:`I_3 \le 2I_1`).
+    omega3 : float
+        Initial spin [rad/s].
+    mu : float
+        Friction coefficient ([s/m] viscous, [-] Coulomb).
+    friction : {"viscous", "coulomb"}, optional
+        The friction law; default ``"viscous"``.
+    **kwargs
+        Passed on as in :func:`sliding_outcomes`.
+
+    Returns
+    -------
+    SlidingOutcomes
+        Arrays of shape (P, Q): row i is ``alpha[i]``, column j ``gamma[j]``.
+
+    Raises
+    ------
+    ValueError
+        If ``alpha`` or ``gamma`` is not 1-D with at least one entry, if
+        :class:`~ttlib.top.TippeTop` rejects a top of the grid (α not
+        positive, γ < 1/2), and the errors of :func:`sliding_outcomes`.
+
+    See Also
+    --------
+    tops_outcomes : Any tops.
+
+    Examples
+    --------
+    At 100 rad/s and μ = 0.3 s/m, the default top's α = 0.3 with γ inside and
+    outside the band 0.7 < γ < 1.3:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> grid = band_map(top, [0.3], [0.94, 1.4], 100.0, 0.3, t_end=8.0)
+    >>> grid.outcome.shape, grid.label().tolist()
+    ((1, 2), [['inverted', 'not inverted']])
+    >>> band_map(top, [0.3], [0.4], 100.0, 0.3)
+    Traceback (most recent call last):
+    ...
+    ValueError: I3 must not exceed 2*I1 (no axisymmetric body has I3 > 2 I1), got I3=3.2000000000000003e-06, I1=1.2800000000000002e-06
+    """
+    al = np.asarray(alpha, dtype=float)
+    ga = np.asarray(gamma, dtype=float)
+    for name, arr in (("alpha", al), ("gamma", ga)):
+        if arr.ndim != 1 or arr.size < 1:
+            raise ValueError(f"{name} must be a 1-D array with at least one value, got shape {arr.shape}")
+    tops = np.empty((al.size, ga.size), dtype=object)
+    for i, a in enumerate(al):
+        for j, g in enumerate(ga):
+            tops[i, j] = TippeTop(m=top.m, R=top.R, alpha=float(a), I1=float(g) * top.I3, I3=top.I3, g=top.g)
+    return tops_outcomes(tops, omega3, mu, friction, **kwargs)
