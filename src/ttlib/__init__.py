@@ -30,6 +30,7 @@ kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
 errata      every formula of the paper with its computed verdict (a package: records, exact checks, numeric claims)
 drawing     figures of the top itself
+animation   animations of the top (plotly frames): the body on the table, the inversion, the gallery
 presentation  book-only presentation (MyST tables); the top floor, imported by no module
 sweep       a function over a parameter grid on any executor (processes, dask), as an xarray Dataset
 """
