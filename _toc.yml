@@ -18,6 +18,7 @@ parts:
       - file: book/07_rolling_feasibility
       - file: book/08_inversion
       - file: book/09_folds
+      - file: book/11_inversion_maps
   - caption: Back matter
     chapters:
       - file: book/appendix_errata

@@ -88,6 +88,24 @@ PLOT = _page(
     mathjax=False,
 )
 
+# Animations (ttlib.animation's controls): one that advances when Play is clicked, one whose Play button
+# has no frames, one whose frames show what is already shown (Play changes nothing).
+from ttlib.animation import play_controls  # noqa: E402
+
+
+def _animated(frames_xy, div_id, *, controls=True):
+    fig = go.Figure(go.Scatter(x=[0.0], y=[0.0], mode="markers"),
+                    layout=dict(width=400, height=300, xaxis=dict(range=[-1, 10]), yaxis=dict(range=[-1, 10])))
+    names = [str(k) for k in range(max(len(frames_xy), 2))]
+    fig.frames = [go.Frame(name=n, data=[go.Scatter(x=[x], y=[y])]) for n, (x, y) in zip(names, frames_xy)]
+    if controls:
+        fig.update_layout(**play_controls(names, 60, redraw=False))
+    return _page("anim", "<figure id='fig-anim'>" + plotly_html(fig, div_id, src="plotly/plotly.min.js")
+                 + CAPTION.format(n="11.1", text="A point that moves.") + "</figure>", mathjax=False)
+
+
+ANIMATED = _animated([(k, k) for k in range(10)], "good-animation")
+
 FAULTS = {
     # page name: (html, category that must be reported, text the report must contain)
     "merror.html": (_page("merror", "<p>" + INLINE.format(r"\mathbbm{1}_A") + "</p>"), "math", "mathbbm"),
@@ -107,6 +125,8 @@ FAULTS = {
                      "console", "planted console error"),
     "noplot.html": (_page("noplot", "<div id='lost-plot' class='plotly-graph-div'></div>", mathjax=False),
                     "plot", "lost-plot"),
+    "noframes.html": (_animated([], "frameless-animation"), "animation", "0 animation frames"),
+    "stuck.html": (_animated([(0.0, 0.0)] * 10, "stuck-animation"), "animation", "did not advance"),
 }
 
 # ---------------------------------------------------------------- what a reader sees
@@ -208,6 +228,7 @@ def _write_site(root: Path, faults: bool) -> Path:
         (root / "plotly").mkdir()  # where the book serves it from (a shared asset: not weighed)
         (root / "plotly" / "plotly.min.js").symlink_to(PLOTLY_JS)
         (root / "plot.html").write_text(PLOT)
+        (root / "animated.html").write_text(ANIMATED)
         for name, (html, _, _) in FAULTS.items():
             (root / name).write_text(html)
     return root
@@ -230,12 +251,13 @@ def report(browser, tmp_path_factory):
 
 
 def test_all_pages_visited(report):
-    expected = {"clean.html", "other.html", "sub/index.html", "plot.html", "reader_clean.html", *FAULTS,
+    expected = {"clean.html", "other.html", "sub/index.html", "plot.html", "animated.html", "reader_clean.html", *FAULTS,
                 *READER_FAULTS}
     assert set(report.pages) == expected
 
 
-@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html", "plot.html", "reader_clean.html"])
+@pytest.mark.parametrize("page", ["clean.html", "other.html", "sub/index.html", "plot.html", "animated.html",
+                                  "reader_clean.html"])
 def test_clean_pages_pass(report, page):
     res = report.pages[page]
     assert res.failures == [], report.format()
@@ -243,6 +265,12 @@ def test_clean_pages_pass(report, page):
 
 def test_a_drawn_3d_plot_is_counted(report):
     assert report.pages["plot.html"].plot_count == 1
+
+
+@pytest.mark.parametrize("page", ["noframes.html", "stuck.html"])
+def test_a_faulty_animation_is_its_only_fault(report, page):
+    """A page whose animation cannot play, or plays without changing anything, fails in [animation] only."""
+    assert {f.category for f in report.pages[page].failures} == {"animation"}, report.format()
 
 
 def test_clean_page_really_typeset_and_loaded(report):

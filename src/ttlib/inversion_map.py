@@ -60,7 +60,7 @@ from .top import TippeTop
 from .validation import check_angle, check_real
 
 __all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes", "sliding_outcomes", "inversion_map",
-           "tops_outcomes", "band_map"]
+           "tops_outcomes", "band_map", "outcomes_record"]
 
 #: the outcomes of a run, by their code (``SlidingOutcomes.outcome``)
 OUTCOMES = ("inverted", "lift-off", "not inverted", "singular")
@@ -623,3 +623,51 @@ def band_map(top: TippeTop, alpha: ArrayLike, gamma: ArrayLike, omega3: float, m
         for j, g in enumerate(ga):
             tops[i, j] = TippeTop(m=top.m, R=top.R, alpha=float(a), I1=float(g) * top.I3, I3=top.I3, g=top.g)
     return tops_outcomes(tops, omega3, mu, friction, **kwargs)
+
+
+#: the per-run arrays of SlidingOutcomes that outcomes_record returns
+RECORD_FIELDS = ("outcome", "t_half", "t_inverted", "t_stop", "min_normal_force", "theta_max", "n_steps")
+
+
+def outcomes_record(top: TippeTop, omega3: ArrayLike, mu: ArrayLike, friction: str = "viscous",
+                    **kwargs: Any) -> dict[str, NDArray]:
+    r""":func:`sliding_outcomes` as a dict of arrays: a function for :func:`ttlib.sweep.sweep`.
+
+    Fix the top and the spins with :func:`functools.partial` and sweep over
+    μ (or fix μ and sweep over the spins); the function is picklable, so it
+    runs in a process pool or on a dask cluster.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    omega3, mu : array_like
+        As in :func:`sliding_outcomes`.
+    friction : {"viscous", "coulomb"}, optional
+        The friction law; default ``"viscous"``.
+    **kwargs
+        Passed to :func:`sliding_outcomes`.
+
+    Returns
+    -------
+    dict
+        The arrays :data:`RECORD_FIELDS` of the outcomes, each of the batch's shape.
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`sliding_outcomes`.
+
+    Examples
+    --------
+    >>> import functools
+    >>> from ttlib.sweep import SerialExecutor, sweep
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> column = functools.partial(outcomes_record, top, [30.0, 100.0], t_end=2.0)
+    >>> ds = sweep(column, {"mu": [0.3, 1.0]}, SerialExecutor(),
+    ...            output_dims={k: ["omega3"] for k in RECORD_FIELDS})
+    >>> ds["outcome"].shape
+    (2, 2)
+    """
+    out = sliding_outcomes(top, omega3, mu, friction, **kwargs)
+    return {name: np.asarray(getattr(out, name)) for name in RECORD_FIELDS}

@@ -46,6 +46,11 @@ in a thread) and every ``.html`` page under it is opened in Debian's
               ("Fig. 6.1") and has a caption text after it (myst-nb writes
               such a figure for a cell with the metadata
               ``mystnb: {figure: {caption: ..., name: ...}}``);
+``animation`` a plotly figure with animation frames (or a Play button) whose
+              Play does not advance it: after clicking its Play button and
+              waiting 1.5 s, no trace's coordinates have changed (a slider
+              moving over frames that show nothing new is no animation; also
+              reported: a Play button with no frames);
 ``weight``    a page heavier than 1.5 MB (1 500 000 bytes): the size of its
               HTML file plus the sizes of every local file it requests outside
               the book's shared asset folders (``_static/``,
@@ -83,7 +88,7 @@ CHROMIUM = "/usr/bin/chromium"
 CHROMEDRIVER = "/usr/bin/chromedriver"
 
 CATEGORIES = ("math", "image", "plot", "link", "network", "console", "table", "tex", "overflow",
-              "figure", "weight", "load")
+              "figure", "animation", "weight", "load")
 
 #: the window in which the page is checked (the overflow check depends on it)
 WINDOW_WIDTH, WINDOW_HEIGHT = 1400, 1000
@@ -639,6 +644,8 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
         res.failures.append(Failure("figure", msg))
     res.output_figure_count = reader["nOut"]
 
+    _check_animations(driver, res)
+
     # (d) network, (e) console, (g) weight
     local_files: set[Path] = set()
     for entry in driver.get_log("performance"):
@@ -666,6 +673,56 @@ def _check_page(driver, url, base, root, path, res, ids, pending_anchors) -> Non
         if message.startswith(base + "favicon.ico ") and not info.get("declaresIcon"):
             continue
         res.failures.append(Failure("console", f"SEVERE: {message[:300]}"))
+
+
+# The plotly figures with animation frames or a Play button, and a fingerprint of what they show.
+_JS_ANIMATIONS = r"""
+const out = [];
+for (const d of document.querySelectorAll('.plotly-graph-div')) {
+  if (!d._fullLayout) continue;
+  const menus = (d.layout && d.layout.updatemenus) || [];
+  const play = menus.flatMap(m => m.buttons || []).some(b => b.method === 'animate' && b.args && b.args[0] === null);
+  const frames = (d._transitionData && d._transitionData._frames) ? d._transitionData._frames.length : 0;
+  if (!play && !frames) continue;
+  out.push({id: d.id, play: play, frames: frames});
+}
+return out;
+"""
+
+_JS_PLAY = r"""
+const [id, wait] = [arguments[0], arguments[1]];
+const done = arguments[arguments.length - 1];
+const d = document.getElementById(id);
+// what the reader sees move: the coordinates of the traces (a slider that moves over frames that
+// show nothing new is no animation)
+const state = () => JSON.stringify((d.data || []).map(t => [t.x, t.y, t.z]));
+const before = state();
+// plotly rejects the promise of an animation that another one interrupts with no reason at all;
+// such a rejection is plotly's bookkeeping, not a fault of the page (others still reach the console)
+window.addEventListener('unhandledrejection', e => { if (e.reason === undefined) e.preventDefault(); });
+// the Play button as a reader clicks it: the first animate button with no frame list
+const btn = Array.from(d.querySelectorAll('.updatemenu-button')).find(
+  b => (b.textContent || '').trim().toLowerCase().startsWith('play'));
+const click = (el) => el.dispatchEvent(new MouseEvent('click', {bubbles: true, cancelable: true, view: window}));
+if (btn) click(btn); else Plotly.animate(d, null, {frame: {duration: 50, redraw: true}, fromcurrent: true});
+setTimeout(() => {
+  done({clicked: Boolean(btn), changed: state() !== before});
+}, wait);
+"""
+
+
+def _check_animations(driver, res: PageResult, wait_ms: int = 1500) -> None:
+    """``animation``: on every plotly figure with frames or a Play button, clicking Play must advance it."""
+    for anim in driver.execute_script(_JS_ANIMATIONS):
+        if anim["frames"] < 2:
+            res.failures.append(Failure("animation", f"plotly figure #{anim['id']} has a Play button but "
+                                                     f"{anim['frames']} animation frames"))
+            continue
+        got = driver.execute_async_script(_JS_PLAY, anim["id"], wait_ms)
+        if not got.get("changed"):
+            how = "clicking Play" if got.get("clicked") else "Plotly.animate (no Play button found)"
+            res.failures.append(Failure("animation", f"plotly figure #{anim['id']}: {how} did not advance it "
+                                                     f"in {wait_ms / 1000:g} s (no trace's coordinates changed)"))
 
 
 def page_weight(path: Path, root: Path, files: set[Path]) -> tuple[int, list[tuple[str, int]]]:
