@@ -59,8 +59,8 @@ def frame_indices(n_samples: int, n_frames: int) -> NDArray:
 
     Returns
     -------
-    ndarray of int, shape (n_frames,)
-        Strictly increasing, from 0 to ``n_samples - 1``.
+    ndarray of int
+        ``n_frames`` indices, strictly increasing, from 0 to ``n_samples - 1``.
 
     Raises
     ------
@@ -97,7 +97,7 @@ def rounded(x: ArrayLike, decimals: int = DECIMALS) -> NDArray:
     x : array_like
         Finite numbers (``nan`` is kept: a gap in a plotly line).
     decimals : int, optional
-        Decimals kept, ≥ 0; default :data:`DECIMALS`.
+        Decimals kept, ≥ 0; default ``DECIMALS`` (3).
 
     Returns
     -------

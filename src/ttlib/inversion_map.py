@@ -651,7 +651,8 @@ def outcomes_record(top: TippeTop, omega3: ArrayLike, mu: ArrayLike, friction: s
     Returns
     -------
     dict
-        The arrays :data:`RECORD_FIELDS` of the outcomes, each of the batch's shape.
+        The arrays ``RECORD_FIELDS`` of the outcomes (outcome, t_half, t_inverted, t_stop,
+        min_normal_force, theta_max, n_steps), each of the batch's shape.
 
     Raises
     ------
