@@ -449,13 +449,13 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
                  go.Scatter(x=[float(rounded(D[k] / lam0))], y=[float(rounded(E[k] / mgR))])]
         frames.append(go.Frame(name=name, data=data, traces=body_ids + marker_ids))
     fig.frames = frames
-    ax3 = dict(range=[-box, box], showbackground=False, title="")
+    ax3 = dict(range=[-box, box], dtick=1.0, showbackground=False, title="")
     fig.update_layout(
-        width=730, height=560, margin=dict(l=10, r=10, t=30, b=90),
+        width=730, height=560, margin=dict(l=10, r=10, t=60, b=90),
         scene=dict(xaxis={**ax3, "title": "x/R"}, yaxis={**ax3, "title": "y/R"},
                    zaxis=dict(range=[-0.05, 2.2], showbackground=False, title="z/R"),
                    aspectmode="manual", aspectratio=dict(x=1, y=1, z=2.25 / 4.4),
-                   camera=dict(eye=dict(x=1.5, y=-1.5, z=0.7), projection=dict(type="orthographic"))),
+                   camera=dict(eye=dict(x=1.3, y=-1.3, z=0.6), projection=dict(type="orthographic"))),
         **play_controls(names, duration_ms))
     fig.update_xaxes(title_text="t [s]", row=1, col=2)
     fig.update_yaxes(title_text="θ [rad]", row=1, col=2)
