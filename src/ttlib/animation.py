@@ -453,7 +453,7 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     fig.update_layout(
         width=730, height=560, margin=dict(l=10, r=10, t=60, b=90),
         scene=dict(xaxis={**ax3, "title": "x/R"}, yaxis={**ax3, "title": "y/R"},
-                   zaxis=dict(range=[-0.05, 2.2], showbackground=False, title="z/R"),
+                   zaxis=dict(range=[-0.05, 2.2], showbackground=False, title=""),
                    aspectmode="manual", aspectratio=dict(x=1, y=1, z=2.25 / 4.4),
                    camera=dict(eye=dict(x=1.3, y=-1.3, z=0.6), projection=dict(type="orthographic"))),
         **play_controls(names, duration_ms))
