@@ -19,6 +19,7 @@ parts:
       - file: book/08_inversion
       - file: book/09_folds
       - file: book/10_friction_laws
+      - file: book/11_inversion_maps
   - caption: Back matter
     chapters:
       - file: book/appendix_errata
