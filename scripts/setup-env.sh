@@ -3,7 +3,8 @@
 #   0. the interpreter is checked first: Python 3.11 to 3.13 ($PYTHON, default
 #      python3; or .venv/bin/python if .venv exists);
 #   1. .venv/ (created with $PYTHON if missing) with the exact pins of
-#      requirements.txt and ttlib installed editable from src/;
+#      requirements.txt and ttlib installed editable from src/ (by uv, itself
+#      pinned there and installed by pip; pip if uv fails);
 #   2. MathJax 3.2.2 (from the npm registry, integrity-checked) in
 #      _vendor/mathjax/, which Sphinx copies to _build/html/mathjax/.
 # A second run only compares two stamp files and does nothing else.
@@ -45,7 +46,7 @@ if [[ ! -x "$VENV/bin/python" ]]; then
 fi
 
 hash_inputs() {
-    # Everything that changes what pip must install.
+    # Everything that changes what must be installed.
     cat requirements.txt pyproject.toml | "$VENV/bin/python" -c \
         'import hashlib,sys; print(hashlib.sha256(sys.stdin.buffer.read()).hexdigest())'
 }
@@ -66,12 +67,33 @@ sys.exit(0 if ok else 1)
 EOF
 }
 
-if [[ "$want" != "$have" ]] || ! editable_ok; then
-    log "installing requirements.txt into .venv"
+# The installer: uv (pinned in requirements.txt like every package, so the venv
+# holds the same packages either way), installed first with pip; it installs the
+# same exact pins several times faster than pip (downloads in parallel, its own
+# cache in ~/.cache/uv, or $UV_CACHE_DIR).  uv reads no pip configuration: if it
+# fails (e.g. an index that only pip's configuration names), pip installs
+# instead.  TTLIB_INSTALLER=pip skips uv.
+install_requirements() {
     export PIP_DISABLE_PIP_VERSION_CHECK=1
+    local uv_pin
+    uv_pin="$(grep -E '^uv==' requirements.txt || true)"
+    if [[ "${TTLIB_INSTALLER:-uv}" == uv && -n "$uv_pin" ]]; then
+        log "installing $uv_pin, then requirements.txt with it"
+        if "$VENV/bin/python" -m pip install --quiet --no-input "$uv_pin" &&
+           "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" -r requirements.txt &&
+           "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" --no-deps -e .; then
+            return 0
+        fi
+        log "uv failed: installing with pip instead"
+    fi
+    log "installing requirements.txt into .venv (pip)"
     "$VENV/bin/python" -m pip install --quiet --no-input -r requirements.txt
     log "installing ttlib (editable, --no-deps)"
     "$VENV/bin/python" -m pip install --quiet --no-input --no-deps -e .
+}
+
+if [[ "$want" != "$have" ]] || ! editable_ok; then
+    install_requirements
     editable_ok || { log "ERROR: ttlib does not import from $ROOT/src"; exit 1; }
     echo "$want" > "$PIP_STAMP"
 else
