@@ -76,3 +76,8 @@ def pytest_collection_modifyitems(config, items):
         scopes = {d.scope for defs in info.name2fixturedefs.values() for d in defs}
         if scopes & {"module", "package", "session"}:
             item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::", 1)[0]))
+
+
+def pytest_configure(config):
+    # registered by pytest-xdist too; here so that a run with -p no:xdist (one process) also knows it
+    config.addinivalue_line("markers", "xdist_group(name): run on the worker of the group (pytest-xdist)")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -30,26 +31,39 @@ print(f"I1 = {DEFAULT_TOP.I1:.4g} kg m^2")
 """
 
 
-def _small_notebook(path: Path) -> Path:
-    """Write and execute (in place, at full speed, as the README says) the small notebook."""
+def _new_notebook(path: Path, source: str, markdown: str | None = None) -> Path:
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_markdown_cell("A small page."), nbformat.v4.new_code_cell(SMALL_SOURCE)]
+    nb.cells = ([nbformat.v4.new_markdown_cell(markdown)] if markdown else []) + [nbformat.v4.new_code_cell(source)]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, path)
-    subprocess.run([str(ROOT / ".venv" / "bin" / "jupyter"), "nbconvert", "--to", "notebook", "--execute",
-                    "--inplace", str(path)], check=True, capture_output=True, env=_env(), timeout=300)
     return path
 
 
-@pytest.fixture
-def tmp_path():
+ROUND_OFF = """\
+import numpy as np
+A = np.sin(np.arange(300 * 300, dtype=float)).reshape(300, 300)
+blas = A @ A                                              # OpenBLAS, kernel chosen for the CPU
+plain = (A[:, :, None] * A[None, :, :]).sum(axis=1)        # NumPy's own pairwise sums
+print(repr(float(np.abs(blas - plain).max())), repr(float(blas.sum())))
+"""
+
+
+@pytest.fixture(scope="module")
+def stored():
     """A fresh folder inside the checkout (under the ignored _build/), so that the stage's pytest
-    finds the project's pytest.ini and rootdir exactly as for book/; outside its rootdir nbval
-    gives every notebook the same node ids ("::Cell 0")."""
+    finds the project's pytest.ini and rootdir exactly as for book/ (outside its rootdir nbval
+    gives every notebook the same node ids, "::Cell 0"), with two notebooks written and executed
+    in place at full speed (the README's refresh command, one nbconvert for both): the small one
+    (``small``) and one that prints a round-off-level number at full precision (``roundoff``)."""
     base = ROOT / "_build" / "nbval-stage-tests"
     base.mkdir(parents=True, exist_ok=True)
     d = Path(tempfile.mkdtemp(dir=base))
-    yield d
+    small = _new_notebook(d / "small.ipynb", SMALL_SOURCE, "A small page.")
+    roundoff = _new_notebook(d / "roundoff.ipynb", ROUND_OFF)
+    subprocess.run([str(ROOT / ".venv" / "bin" / "jupyter"), "nbconvert", "--to", "notebook", "--execute",
+                    "--inplace", str(small), str(roundoff)], check=True, capture_output=True, env=_env(),
+                   timeout=300)
+    yield {"dir": d, "small": small, "roundoff": roundoff}
     shutil.rmtree(d, ignore_errors=True)
 
 
@@ -67,10 +81,16 @@ def _env() -> dict[str, str]:
     return env
 
 
-def test_unchanged_copies_pass_each_on_one_worker(tmp_path):
-    a = _small_notebook(tmp_path / "intro_a.ipynb")
-    b = tmp_path / "intro_b.ipynb"
-    shutil.copy(a, b)
+def _failed_cells(stdout: str) -> set[str]:
+    """The node ids that pytest's short summary (-ra) lists as FAILED, by file name: {"x.ipynb::Cell 0", ...}."""
+    return {Path(m.group(1)).name for m in re.finditer(r"^FAILED (\S+::Cell \d+)", stdout, re.MULTILINE)}
+
+
+def test_unchanged_copies_pass_each_on_one_worker(stored):
+    a = stored["dir"] / "intro_a.ipynb"
+    b = stored["dir"] / "intro_b.ipynb"
+    shutil.copy(stored["small"], a)
+    shutil.copy(stored["small"], b)
     r = nbval_stage(a, b)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert "[nbval] environment: NPY_DISABLE_CPU_FEATURES=" in r.stdout
@@ -78,8 +98,14 @@ def test_unchanged_copies_pass_each_on_one_worker(tmp_path):
     assert "[nbval-workers] ok: each of the 2 notebooks ran on one worker" in r.stdout
 
 
-def test_a_stored_output_changed_by_one_digit_fails(tmp_path):
-    nb = json.loads(_small_notebook(tmp_path / "stored.ipynb").read_text())
+def test_planted_faults_each_fail_the_stage(stored):
+    """One run of the stage on two faulty notebooks; each one's cell is reported FAILED:
+
+    - a stored output changed by one digit (issue 13: no loss of checking);
+    - a round-off-level number printed at full precision and stored by the README's refresh command
+      (full SIMD dispatch), which plain nbval at full speed reproduces (issue 14).
+    """
+    nb = json.loads(stored["small"].read_text())
     changed = False
     for cell in nb["cells"]:
         for out in cell.get("outputs", []):
@@ -88,44 +114,23 @@ def test_a_stored_output_changed_by_one_digit_fails(tmp_path):
                 out["text"] = text.replace("3.008e-06", "3.009e-06", 1)
                 changed = True
     assert changed, "the small notebook no longer prints I1 = 3.008e-06: choose another digit to change"
-    p = tmp_path / "intro.ipynb"
-    p.write_text(json.dumps(nb, indent=1))
-    r = nbval_stage(p)
-    assert r.returncode != 0
-    assert "3.009e-06" in r.stdout and "FAILED" in r.stdout and "intro.ipynb::Cell 0" in r.stdout
-    assert "Cell execution caused an exception" not in r.stdout
-
-
-ROUND_OFF = """\
-import numpy as np
-A = np.sin(np.arange(300 * 300, dtype=float)).reshape(300, 300)
-blas = A @ A                                              # OpenBLAS, kernel chosen for the CPU
-plain = (A[:, :, None] * A[None, :, :]).sum(axis=1)        # NumPy's own pairwise sums
-print(repr(float(np.abs(blas - plain).max())), repr(float(blas.sum())))
-"""
-
-
-def test_round_off_printed_at_full_precision_fails_the_stage(tmp_path):
-    p = tmp_path / "roundoff.ipynb"
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(ROUND_OFF)]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    nbformat.write(nb, p)
-    # the README's refresh command: execute in place at full speed
-    subprocess.run([str(ROOT / ".venv" / "bin" / "jupyter"), "nbconvert", "--to", "notebook", "--execute",
-                    "--inplace", str(p)], check=True, capture_output=True, env=_env(), timeout=300)
-    stored = "".join(nbformat.read(p, 4).cells[0].outputs[0]["text"])
-    assert "e-" in stored                                      # a round-off-level number was stored
+    digit = stored["dir"] / "intro.ipynb"
+    digit.write_text(json.dumps(nb, indent=1))
+    roundoff = stored["roundoff"]
+    printed = "".join(nbformat.read(roundoff, 4).cells[0].outputs[0]["text"])
+    assert "e-" in printed                                     # a round-off-level number was stored
     # at full speed, strict nbval reproduces it: the fault shows only on another machine ...
     plain = subprocess.run([PYTHON, "-m", "pytest", "-p", "no:cacheprovider", "-q", "--nbval", "--nbval-current-env",
-                            str(p)],
+                            str(roundoff)],
                            cwd=ROOT, capture_output=True, text=True, env=_env(), timeout=300)
     assert plain.returncode == 0, plain.stdout[-3000:]
-    # ... which the nbval stage plays
-    r = nbval_stage(p, workers=1)
+    # ... which the nbval stage plays; the changed digit fails it too
+    r = nbval_stage(digit, roundoff)
     assert r.returncode != 0
-    assert "FAILED" in r.stdout and "roundoff.ipynb::Cell 0" in r.stdout
+    assert _failed_cells(r.stdout) == {"intro.ipynb::Cell 0", "roundoff.ipynb::Cell 0"}, r.stdout[-3000:]
+    assert "3.009e-06" in r.stdout
     assert "Cell execution caused an exception" not in r.stdout
+    assert "[nbval-workers] ok: each of the 2 notebooks ran on one worker" in r.stdout
 
 
 def _workers_module():
