@@ -215,18 +215,21 @@ def _write_site(root: Path, faults: bool) -> Path:
 
 @pytest.fixture(scope="module")
 def browser():
+    """Two browser sessions, shared by the tests of this file (the pages are split between them)."""
     missing = [p for p in (browser_check.CHROMIUM, browser_check.CHROMEDRIVER) if not os.access(p, os.X_OK)]
     if missing:
         pytest.fail(
             f"{', '.join(missing)} missing: the browser check needs Debian's chromium and "
             "chromium-driver. Run `bash scripts/run-tests.sh`, which installs them."
         )
+    with browser_check.Browsers(2) as drivers:
+        yield drivers
 
 
 @pytest.fixture(scope="module")
 def report(browser, tmp_path_factory):
     site = _write_site(tmp_path_factory.mktemp("site") / "html", faults=True)
-    return browser_check.check_site(site)
+    return browser_check.check_site(site, drivers=browser)
 
 
 def test_all_pages_visited(report):
@@ -260,16 +263,24 @@ def test_planted_fault_is_reported(report, page):
     )
 
 
-def test_fault_report_and_exit_codes(report, tmp_path, capsys):
+def test_fault_report_and_exit_codes(report, browser, tmp_path, capsys):
     text = report.format()
     assert "FAIL merror.html" in text and "ok   clean.html" in text
     assert not report.ok
     clean_site = _write_site(tmp_path / "clean", faults=False)
-    assert browser_check.main([str(clean_site)]) == 0
+    assert browser_check.main([str(clean_site), "--sessions", "1"]) == 0      # starts its own browser
     assert "browser check passed: 4 pages" in capsys.readouterr().out
     (clean_site / "console.html").write_text(FAULTS["console.html"][0])
-    assert browser_check.main([str(clean_site)]) == 1
+    assert browser_check.main([str(clean_site)], drivers=browser) == 1        # reuses the shared ones
     assert "planted console error" in capsys.readouterr().out
+
+
+def test_bad_session_counts():
+    with pytest.raises(ValueError, match="n must be at least 1 browser session, got 0"):
+        browser_check.Browsers(0)
+    with pytest.raises(SystemExit):
+        browser_check.main(["_build/html", "--sessions", "0"])
+    assert browser_check.default_sessions(1) == 1 and 1 <= browser_check.default_sessions(100) <= 4
 
 
 def test_reader_clean_page_really_measured(report):

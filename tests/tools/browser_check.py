@@ -58,7 +58,13 @@ Nothing can leave the machine while checking: Chromium is pointed at a dead
 proxy on 127.0.0.1 and resolves no host name, so an external request is
 recorded (and reported) but never sent.
 
-Also importable: ``check_site(folder)`` returns a :class:`Report`.
+The pages are shared out among several browser sessions that check them side
+by side (``--sessions N``; default one per CPU, at most 4); each page is checked
+by ``_check_page`` in one session, the ``#anchor`` targets once all are done.
+
+Also importable: ``check_site(folder)`` returns a :class:`Report`;
+``with Browsers(n) as drivers:`` starts sessions that several ``check_site(...,
+drivers=drivers)`` calls can share.
 """
 
 from __future__ import annotations
@@ -69,12 +75,14 @@ import http.server
 import json
 import os
 import posixpath
+import queue
 import re
 import shutil
 import sys
 import tempfile
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import quote, unquote, urljoin, urlsplit
@@ -470,56 +478,113 @@ def _is_allowed_request(url: str, base: str) -> bool:
     return url.startswith(base) or url.split(":", 1)[0].lower() in ("data", "blob", "about")
 
 
+def default_sessions(n_pages: int) -> int:
+    """How many browser sessions check ``n_pages`` pages: one per CPU, at most 4, at most one per page."""
+    return max(1, min(os.cpu_count() or 1, 4, n_pages))
+
+
+class Browsers:
+    """``n`` headless Chromium sessions (each with its own profile), started together, quit on exit.
+
+    ``with Browsers(2) as drivers: check_site(site, drivers=drivers)``: sessions can be shared by
+    several :func:`check_site` calls (each starts by emptying the logs of its drivers).
+    """
+
+    def __init__(self, n: int, chromium: str = CHROMIUM, chromedriver: str = CHROMEDRIVER):
+        if n < 1:
+            raise ValueError(f"n must be at least 1 browser session, got {n}")
+        self.n, self.chromium, self.chromedriver = n, chromium, chromedriver
+        self.drivers: list = []
+        self.profiles: list[str] = []
+
+    def __enter__(self) -> list:
+        _require_browser(self.chromium, self.chromedriver)
+        self.profiles = [tempfile.mkdtemp(prefix="browser-check-profile-") for _ in range(self.n)]
+        # chromium takes about a second to start: start the sessions side by side
+        with ThreadPoolExecutor(self.n) as pool:
+            futures = [pool.submit(_start_driver, self.chromium, self.chromedriver, p) for p in self.profiles]
+        self.drivers = [f.result() for f in futures if f.exception() is None]
+        errors = [f.exception() for f in futures if f.exception() is not None]
+        if errors:
+            self.__exit__()
+            raise errors[0]
+        return self.drivers
+
+    def __exit__(self, *exc) -> None:
+        for driver in self.drivers:
+            try:
+                driver.quit()
+            except Exception:
+                pass
+        self.drivers = []
+        for p in self.profiles:
+            shutil.rmtree(p, ignore_errors=True)
+        self.profiles = []
+
+
 def check_site(
     root: str | os.PathLike,
     *,
     chromium: str = CHROMIUM,
     chromedriver: str = CHROMEDRIVER,
     pages: list[str] | None = None,
+    sessions: int | None = None,
+    drivers: list | None = None,
 ) -> Report:
-    """Open every .html page under ``root`` (or only ``pages``) and check it."""
+    """Open every .html page under ``root`` (or only ``pages``) and check it.
+
+    The pages are shared out among browser sessions that check them side by side, each
+    page in one session by :func:`_check_page`: ``drivers`` (already started, e.g. by
+    :class:`Browsers`, left running), or else ``sessions`` new ones (default
+    :func:`default_sessions`), quit at the end.  The cross-page checks (``#anchor``
+    targets) run once all pages are done.
+    """
     root = Path(root).resolve()
     if not root.is_dir():
         raise FileNotFoundError(f"{root} is not a folder (was the book built?)")
-    _require_browser(chromium, chromedriver)
+    if drivers is None:
+        _require_browser(chromium, chromedriver)
     html_files = find_pages(root) if pages is None else [root / p for p in pages]
     if not html_files:
         raise FileNotFoundError(f"no .html pages under {root}")
+    if drivers is None:
+        with Browsers(sessions or default_sessions(len(html_files)), chromium, chromedriver) as started:
+            return check_site(root, pages=[_page_name(p, root) for p in html_files], drivers=started)
 
-    results: dict[str, PageResult] = {}
+    results: dict[str, PageResult] = {_page_name(p, root): PageResult(_page_name(p, root)) for p in html_files}
     ids: dict[Path, set[str]] = {}
     pending_anchors: list[tuple[str, str, Path, str]] = []  # page, href, target, fragment
+    todo: queue.SimpleQueue[Path] = queue.SimpleQueue()
+    for path in html_files:
+        todo.put(path)
 
-    profile = tempfile.mkdtemp(prefix="browser-check-profile-")
-    driver = None
-    try:
-        with _Server(root) as server:
-            base = server.base
-            driver = _start_driver(chromium, chromedriver, profile)
-            # Forget what the browser logged before the first page (its start page).
-            driver.get("about:blank")
-            driver.get_log("browser")
-            driver.get_log("performance")
-            for path in html_files:
-                name = _page_name(path, root)
-                res = results[name] = PageResult(name)
-                url = base + "/".join(map(_quote_segment, name.split("/")))
-                try:
-                    _check_page(driver, url, base, root, path, res, ids, pending_anchors)
-                except Exception as exc:  # a page that cannot even be checked fails
-                    res.failures.append(Failure("load", f"could not check {url}: {exc!r}"))
-                    try:  # drop logs of the broken page
-                        driver.get_log("browser")
-                        driver.get_log("performance")
-                    except Exception:
-                        pass
-    finally:
-        if driver is not None:
+    def session(driver, base: str) -> None:
+        # Forget what the browser logged before the first page (its start page, an earlier site).
+        driver.get("about:blank")
+        driver.get_log("browser")
+        driver.get_log("performance")
+        while True:
             try:
-                driver.quit()
-            except Exception:
-                pass
-        shutil.rmtree(profile, ignore_errors=True)
+                path = todo.get_nowait()
+            except queue.Empty:
+                return
+            name = _page_name(path, root)
+            res = results[name]
+            url = base + "/".join(map(_quote_segment, name.split("/")))
+            try:
+                _check_page(driver, url, base, root, path, res, ids, pending_anchors)
+            except Exception as exc:  # a page that cannot even be checked fails
+                res.failures.append(Failure("load", f"could not check {url}: {exc!r}"))
+                try:  # drop logs of the broken page
+                    driver.get_log("browser")
+                    driver.get_log("performance")
+                except Exception:
+                    pass
+
+    with _Server(root) as server:
+        with ThreadPoolExecutor(len(drivers)) as pool:
+            for f in [pool.submit(session, d, server.base) for d in drivers]:
+                f.result()
 
     for page, href, target, frag in pending_anchors:
         if target not in ids:  # a page not visited (pages= given): read it now is not possible
@@ -528,7 +593,7 @@ def check_site(
             results[page].failures.append(
                 Failure("link", f"broken anchor: {href!r} -> no id {frag!r} in {_page_name(target, root)}")
             )
-    return Report(root, results)
+    return Report(root, dict(sorted(results.items())))
 
 
 def _quote_segment(s: str) -> str:
@@ -706,14 +771,20 @@ def _page_name_safe(target: Path, root: Path) -> str:
         return str(target)
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, drivers: list | None = None) -> int:
+    """The command line; ``drivers``: browser sessions to use instead of starting new ones."""
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("site", nargs="?", default="_build/html", help="built HTML folder (default: _build/html)")
     ap.add_argument("--chromium", default=CHROMIUM)
     ap.add_argument("--chromedriver", default=CHROMEDRIVER)
+    ap.add_argument("--sessions", type=int, default=None,
+                    help="browser sessions checking pages side by side (default: one per CPU, at most 4)")
     args = ap.parse_args(argv)
+    if args.sessions is not None and args.sessions < 1:
+        ap.error(f"--sessions must be at least 1, got {args.sessions}")
     try:
-        report = check_site(args.site, chromium=args.chromium, chromedriver=args.chromedriver)
+        report = check_site(args.site, chromium=args.chromium, chromedriver=args.chromedriver,
+                            sessions=args.sessions, drivers=drivers)
     except (RuntimeError, FileNotFoundError) as exc:
         print(f"browser check FAILED: {exc}", file=sys.stderr)
         return 2
