@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from ttlib import DEFAULT_TOP
-from ttlib import equations, simulation
+from ttlib import equations, integrals, separation, simulation
 
 from conftest import SLOW_PHASES, euler_states, tops
 
@@ -31,11 +31,9 @@ def test_integrals_conserved_over_50_nutation_periods(data):
     top = data.draw(tops())
     y0 = data.draw(euler_states(top, theta_margin=0.2))
     y0[3] = max(abs(y0[3]), 0.3 * np.sqrt(top.g / top.R))   # make sure theta nutates visibly
-    w0 = np.sqrt(top.g / top.R)
-    # sample finely, run until at least 50 oscillations of theta are seen
-    probe = simulation.simulate(top, y0, np.linspace(0, 10 * 2 * np.pi / w0, 4000))
-    n = max(_oscillations(probe.theta), 1)
-    T = probe.t[-1] * 56 / n
+    # run for 56 nutation periods (the quadrature of ttlib.separation, a few ms, instead of a probe
+    # simulation), sampled finely, and count that at least 50 oscillations of theta are seen
+    T = 56 * separation.nutation_period(top, *integrals.integrals(top, y0[0], y0[3], y0[4], y0[5]), theta0=y0[0])
     traj = simulation.simulate(top, y0, np.linspace(0, T, 400 * 56))
     assert _oscillations(traj.theta) >= 50
     for drift in _drift(traj, top):
