@@ -83,10 +83,10 @@ unit_tests() {
 # type (see scripts/nbval.sh).
 notebook_tests() { bash scripts/nbval.sh; }
 
-# The notebooks were executed once, by nbval, which proved their stored outputs
+# The notebooks are executed once, by nbval, which proves their stored outputs
 # reproduced: the book is built from those stored outputs without executing them
-# again (bash scripts/build-book.sh --stored-outputs).  This stage runs, and
-# reports, even if nbval failed.
+# again (bash scripts/build-book.sh --stored-outputs), side by side with nbval
+# (both only read the notebooks), so it reports even if nbval fails.
 build_book() { bash scripts/build-book.sh --stored-outputs; }
 
 browser_check() { .venv/bin/python tests/tools/browser_check.py _build/html; }
