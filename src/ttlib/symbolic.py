@@ -328,11 +328,15 @@ def integral_expressions() -> dict[str, sp.Expr]:
 
 @lru_cache(maxsize=None)
 def integral_time_derivatives() -> dict[str, sp.Expr]:
-    r"""Compute dD/dt, dλ/dt, dE/dt on rolling motions, simplified: each is identically zero.
+    r"""Compute dD/dt, dλ/dt, dE/dt on rolling motions, reduced exactly: each is identically zero.
 
     The second derivatives are eliminated with :func:`euler_accelerations`.
-    Read from the on-disk cache when current, otherwise derived afresh
-    (~15 s).
+    Each derivative is then written over one denominator in
+    :math:`s = \sin\theta`, :math:`c = \cos\theta`, and its numerator is
+    reduced modulo :math:`s^2 + c^2 - 1` as a polynomial in :math:`s`; the
+    remainder :math:`A(c) + B(c)\,s` vanishes for every θ only if
+    :math:`A = B = 0`.  Read from the on-disk cache when current, otherwise
+    derived afresh (~2 s).
 
     Returns
     -------
@@ -361,10 +365,16 @@ def _derive_integral_time_derivatives() -> dict[str, sp.Expr]:
         (sp.Derivative(theta, t), thd),
         (sp.Derivative(phi, t), phd),
     ]
+    # Each derivative, written over one denominator in sin(th) -> s, cos(th) -> c, is reduced
+    # exactly: its numerator modulo s^2 + c^2 - 1 (as a polynomial in s) is A(c) + B(c) s,
+    # which vanishes for every th only if A = B = 0.  Far cheaper than sp.simplify.
+    s, c = sp.symbols("s c", real=True)
     out = {}
     for name, expr in integral_expressions().items():
         dexpr = sp.diff(expr, t).subs(subs).subs({omega3: w3}).subs({theta: th})
-        out[name] = sp.simplify(sp.together(dexpr))
+        num, den = sp.fraction(sp.together(dexpr.subs({sp.sin(th): s, sp.cos(th): c})))
+        rem = sp.rem(sp.expand(num), s**2 + c**2 - 1, s)
+        out[name] = sp.factor(rem.subs({s: sp.sin(th), c: sp.cos(th)}) / den.subs({s: sp.sin(th), c: sp.cos(th)}))
     return out
 
 
