@@ -17,12 +17,12 @@ T = np.linspace(0.0, 2.0, 201)
 
 def test_a_spin_of_1e8_is_refused_at_once_naming_the_parameters_and_the_steps(monkeypatch):
     import ttlib.simulation.rolling
-    import ttlib.sliding
+    import ttlib.sliding.runs
 
     def no_integration(*args, **kwargs):
         raise AssertionError("the run was integrated instead of refused up front")
     monkeypatch.setattr(ttlib.simulation.rolling, "solve", no_integration)
-    monkeypatch.setattr(ttlib.sliding, "solve", no_integration)
+    monkeypatch.setattr(ttlib.sliding.runs, "solve", no_integration)
     with pytest.raises(ValueError, match=r"y0 and t_eval ask for about 1\.6e\+09 solver steps "
                                          r"\(spin \|omega\| = 1e\+08 rad/s over t_eval\[-1\] - t_eval\[0\] = 2 s\), "
                                          r"more than max_steps = 1e\+06"):

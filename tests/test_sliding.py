@@ -120,7 +120,7 @@ def test_frictional_singularity_is_refused_at_the_start():
 def test_integration_stops_where_the_contact_factor_reaches_the_margin(monkeypatch):
     """The stopping event works: with the margin raised to between the factor's initial and smallest values,
     the integration stops exactly where the factor crosses it."""
-    import ttlib.sliding as sl
+    import ttlib.sliding.runs as sl
     top = DEFAULT_TOP
     y0 = [0.5, 0, 0, 2.0, 10.0, 100.0]
     t = np.linspace(0, 0.2, 2001)

@@ -1,0 +1,242 @@
+r"""Runs of the sliding top: :func:`simulate_sliding` and its :class:`SlidingTrajectory`.
+
+:func:`simulate_sliding` checks the arguments, integrates :func:`ttlib.sliding.sliding_kernel` with the
+DOP853 driver of :mod:`ttlib.simulation` until the normal force vanishes or the contact condition
+becomes singular, and records the motion with its contact data.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..integrals import vector_integrals
+from ..kinematics import as_initial_state, euler_to_vector, orientation_state
+from ..simulation import ATOL, MAX_STEPS, RTOL, Trajectory, check_steps, check_times, sample_path, solve
+from ..validation import check_mu
+from ._vector_form import _Z, _dynamics
+from .dynamics import sliding_kernel
+from .friction_laws import COULOMB_SMOOTHING, PATCH_RADIUS, check_friction_law, check_patch_radius
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..top import TippeTop
+
+#: the integration stops when the contact condition's factor falls below this [-]
+#: (without friction the factor is 1 + m (a x z).I^-1(a x z) >= 1)
+SINGULAR_MARGIN = 1e-3
+
+
+@dataclass(frozen=True)
+class SlidingTrajectory(Trajectory):
+    r"""A rolling-and-sliding motion: a :class:`~ttlib.simulation.Trajectory` plus the contact data.
+
+    ``D`` is evaluated with Routh's formula but is not conserved here; ``lam``
+    is (Jellett), and ``E`` decreases.
+
+    Attributes
+    ----------
+    sliding_velocity : ndarray, shape (N, 3)
+        :math:`v_A` [m/s] (horizontal).
+    mu : float
+        Friction coefficient: [s/m] for the viscous law, [-] for the Coulomb laws.
+    friction : str
+        The friction law, one of :data:`FRICTION_LAWS`.
+    eps : float
+        The smoothing speed of the Coulomb laws [m/s].
+    patch_radius : float
+        The contact-patch radius of the Coulomb–Contensou law [m].
+    drilling_torque : ndarray, shape (N,)
+        The friction torque :math:`T` about the normal :math:`\hat z` [N m]
+        (zero except for ``"coulomb-contensou"``).
+    contact_lost_at : float or None
+        Time at which the normal force reached zero (the integration stops
+        there: the model does not describe a jumping top), else ``None``.
+    contact_factor : ndarray, shape (N,)
+        The factor :math:`c = 1 + mR\alpha(p\times\hat 3)_z` [-] of the contact
+        condition (without friction
+        :math:`c = 1 + m\,(a\times\hat z)\cdot\mathbb I^{-1}(a\times\hat z) \ge 1`;
+        see :func:`sliding_kernel`).
+    singular_at : float or None
+        Time at which the contact condition became singular (its factor fell
+        to ``SINGULAR_MARGIN``; the friction law then leaves the normal force
+        undetermined, Painlevé's paradox); the integration stops there.
+
+    See Also
+    --------
+    simulate_sliding : Makes a sliding trajectory.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3)
+    >>> traj.contact_lost_at, traj.singular_at, traj.sliding_velocity.shape
+    (None, None, (11, 3))
+    >>> bool(np.all(traj.contact_factor > 1.0))
+    True
+    """
+
+    sliding_velocity: NDArray = None  # type: ignore[assignment]
+    contact_factor: NDArray = None  # type: ignore[assignment]
+    mu: float = np.nan
+    friction: str = "viscous"
+    eps: float = COULOMB_SMOOTHING
+    patch_radius: float = PATCH_RADIUS
+    drilling_torque: NDArray = None  # type: ignore[assignment]
+    contact_lost_at: float | None = None
+    singular_at: float | None = None
+
+    @property
+    def contact_velocity(self) -> NDArray:  # noqa: D401 - same meaning as the base class
+        """The sliding velocity :math:`v_A`, the velocity of the material point at the contact.
+
+        Returns
+        -------
+        ndarray, shape (N, 3)
+            :math:`v_A` [m/s], horizontal.
+        """
+        return self.sliding_velocity
+
+
+def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: float,
+                     friction: str = "viscous", *, eps: float = COULOMB_SMOOTHING,
+                     patch_radius: float = PATCH_RADIUS, v0: ArrayLike | None = None, rtol: float = RTOL, atol: float = ATOL,
+                     max_step: float = np.inf, max_steps: float = MAX_STEPS) -> SlidingTrajectory:
+    r"""Integrate a rolling-and-sliding motion with viscous, (regularised) Coulomb or Coulomb–Contensou friction.
+
+    The friction force is :math:`F_f = -\mu g_n v_A` (``"viscous"``),
+    :math:`F_f = -\mu g_n v_A/\sqrt{|v_A|^2+\varepsilon^2}` (``"coulomb"``),
+    or that of :func:`contensou_factors` with a drilling torque about the
+    normal (``"coulomb-contensou"``), see the module docstring.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    y0 : array_like, shape (6,)
+        Initial Euler state ``(theta, phi, psi, theta_dot, phi_dot, omega3)``
+        [rad, rad/s].
+    t_eval : array_like, shape (N,)
+        Strictly increasing output times [s].
+    mu : float
+        Friction coefficient, ``mu >= 0`` (``mu = 0`` is a frictionless
+        plane): [s/m] for the viscous law, dimensionless for Coulomb's.
+    friction : str, optional
+        The friction law, one of :data:`FRICTION_LAWS`; default ``"viscous"``, the paper's.
+    eps : float, optional
+        Smoothing speed ε [m/s] of the Coulomb laws, ``eps > 0``; default
+        :data:`COULOMB_SMOOTHING` (1e-3 m/s).  Unused by the viscous law.
+    patch_radius : float, optional
+        Radius :math:`a_c` [m] of the contact patch of the Coulomb–Contensou
+        law, ``>= 0``; default :data:`PATCH_RADIUS` (0.5 mm).  Used by
+        ``"coulomb-contensou"`` only.
+    v0 : array_like, shape (2,), optional
+        Initial horizontal velocity of the centre of mass [m/s].  Default:
+        the rolling value :math:`-(\omega\times a)_{xy}`, so that the top
+        starts without sliding.
+    rtol, atol, max_step, max_steps : float, optional
+        Solver settings, as in :func:`ttlib.simulation.simulate`.
+
+    Returns
+    -------
+    SlidingTrajectory
+        Stops early if the normal force vanishes (``contact_lost_at``) or the
+        contact condition becomes singular (``singular_at``).
+
+    Raises
+    ------
+    ValueError
+        If ``mu`` is not a finite non-negative real number; if ``friction``
+        is not one of :data:`FRICTION_LAWS` or ``eps`` not a finite positive
+        number, or ``patch_radius`` not a finite number >= 0; if ``y0`` is not
+        a finite state of shape (6,); if ``t_eval`` is not a finite strictly
+        increasing 1-D array of at least 2 times; if ``v0`` is not finite of
+        shape (2,); if the initial contact factor is not above
+        ``SINGULAR_MARGIN`` (friction too strong, Painlevé's paradox); if the
+        initial normal force is not positive; if ``rtol``/``atol`` is not
+        positive; if the run is expected to take more than ``max_steps``
+        solver steps.
+    RuntimeError
+        If the solver fails.
+
+    See Also
+    --------
+    ttlib.simulation.simulate : The rolling top.
+
+    Examples
+    --------
+    The inversion starts: Jellett's λ is conserved, the energy decreases.
+
+    >>> import numpy as np
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3)
+    >>> bool(np.ptp(traj.lam) < 1e-12 * abs(traj.lam[0])), bool(np.all(np.diff(traj.E) < 0))
+    (True, True)
+    >>> simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], [0.0, 1.0], -0.1)
+    Traceback (most recent call last):
+    ...
+    ValueError: mu must be a finite non-negative number, got -0.1
+
+    Coulomb friction with μ = 0.3: the friction force never exceeds μ g_n.
+
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3, "coulomb")
+    >>> bool(np.all(np.hypot(*traj.tangential_force.T) <= 0.3 * traj.normal_force))
+    True
+    """
+    mu = check_mu(mu)
+    friction, eps = check_friction_law(friction, eps)
+    patch_radius = check_patch_radius(patch_radius)
+    y0 = as_initial_state(y0)
+    t = check_times(t_eval)
+    check_steps(top, y0, t, rtol, max_step, max_steps)
+    vec0 = euler_to_vector(y0)
+    omega0, e30 = vec0[:3], vec0[3:]
+    if v0 is None:
+        v0 = -np.cross(omega0, top.R * (top.alpha * e30 - _Z))[:2]
+    else:
+        v0 = np.asarray(v0, dtype=float)
+        if v0.shape != (2,) or not np.all(np.isfinite(v0)):
+            raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
+    state0 = np.concatenate([orientation_state(y0), [0.0, 0.0], v0])
+    kernel = sliding_kernel(top, mu, friction, eps, patch_radius)
+    _, gn0, c0 = kernel(state0)
+    if not c0 > SINGULAR_MARGIN:
+        raise ValueError(f"the friction is too strong for this state: the contact condition's factor "
+                         f"1 + m R alpha (p x e3)_z = {c0:.6g} is not positive, so the normal force is "
+                         "undetermined (Painleve's frictional paradox)")
+    if not gn0 > 0.0:
+        raise ValueError(f"the initial state needs a normal force g_n = {gn0:.6g} N <= 0: "
+                         "the top would leave the plane at once, which this model does not describe")
+
+    def lift_off(_t, x):
+        return kernel(x)[1]
+    lift_off.terminal = True
+    lift_off.direction = -1
+
+    def singular(_t, x):
+        return kernel(x)[2] - SINGULAR_MARGIN
+    singular.terminal = True
+    singular.direction = -1
+
+    sol, t_out, fine = solve(lambda _t, x: kernel(x)[0], state0, t, rtol, atol,
+                             max_step, events=[lift_off, singular])
+    lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
+    sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
+    x, angles = sample_path(sol, t_out, fine)
+    rows = [_dynamics(top, x[:, i], mu, friction, eps, patch_radius) for i in range(x.shape[1])]
+    v = np.array([r[3] for r in rows])
+    vA = np.array([r[4] for r in rows])
+    F = np.array([r[5] for r in rows])
+    torque = np.array([r[7] for r in rows], dtype=float)
+    e3 = x[3:6]
+    D, lam, E = vector_integrals(top, x[:6], com_velocity=v.T)
+    com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
+    return SlidingTrajectory(
+        t=t_out, **angles,
+        omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
+        D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
+        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=np.array([kernel(x[:, i])[2] for i in range(x.shape[1])]),
+        mu=mu, friction=friction, eps=eps, patch_radius=patch_radius, drilling_torque=torque,
+        contact_lost_at=lost, singular_at=sing)
