@@ -13,7 +13,7 @@ from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import atlas as A
 from ttlib import separation as S
 from ttlib.equations import euler_rhs
-from ttlib.potential import V_theta, d2V_dz2, g_coeff, h_ratio, vertical_ratio
+from ttlib.potential import V_theta, d2V_dz2, dV_dz, g_coeff, h_ratio, vertical_ratio
 
 from conftest import any_tops, tops
 
@@ -229,3 +229,116 @@ def test_classify_picks_the_well():
 def test_the_tippe_top_box_is_unfolded(top):
     """The box of tops() lies inside the unfolded region (so the properties restricted to it may assume one well)."""
     assert not A.is_folded(top)
+
+
+def test_kinetic_forms_against_the_complex_step_derivatives_of_V():
+    """Q_z = c1 N^2 + c2 N D (no D^2 term) and its z-derivatives, against potential.dV_dz (complex step)
+    and d2V_dz2 (differences of it), on several tops, rays and latitudes."""
+    z = np.array([-0.97, -0.4, 0.05, 0.6, 0.95])
+    for top in (DEFAULT_TOP, POLE_FOLDED, CUSP_FOLDED, TippeTop.from_ratios(m=0.1, R=0.05, alpha=4.0, beta=0.2, gamma=30.0)):
+        k, mR2 = 1 / top.beta, top.m * top.R**2
+        F = A.kinetic_forms(top.alpha, k, top.gamma, z) / mR2
+        assert np.all(F[0, 2] == 0)
+        for D, lam in ((1e-4, 3e-4), (-2e-4, 1e-4), (1e-4, 0.0)):
+            N = lam + h_ratio(top, z) * D
+            forms = [F[j, 0] * N**2 + F[j, 1] * N * D + F[j, 2] * D**2 for j in range(3)]
+            assert forms[0] == pytest.approx(dV_dz(top, z, D, lam) + top.alpha * top.mgR, rel=1e-10)
+            assert forms[1] == pytest.approx(d2V_dz2(top, z, D, lam), rel=1e-6)
+            h = 1e-4 * (1 - np.abs(z))
+            d3 = (d2V_dz2(top, z + h, D, lam) - d2V_dz2(top, z - h, D, lam)) / (2 * h)
+            assert forms[2] == pytest.approx(d3, rel=1e-3, abs=1e-6 * np.abs(forms[1]).max())
+    with pytest.raises(ValueError, match=r"z must lie in \(-1, 1\)"):
+        A.kinetic_forms(0.3, 0.4, 0.94, 1.0)
+
+
+def test_pole_series_closed_form_against_the_cauchy_integral():
+    """The sympy w0, w1, w2 against pole_series (Cauchy's integral, itself checked against 40-digit mpmath)
+    on a log grid of tops; fold_gamma is the root of the closed form and of the Cauchy w2."""
+    import sympy as sp
+    w = A.pole_series_closed_form()
+    a, k, g = sp.symbols("alpha k gamma", positive=True)
+    f = sp.lambdify((a, k, g), list(w), "numpy")
+    al, kk, ga = (x.ravel() for x in np.meshgrid(np.geomspace(0.02, 5, 7), np.geomspace(0.01, 10, 7),
+                                                   np.geomspace(0.5, 50, 7)))
+    ref = A.pole_series(al, kk, ga)
+    for j in range(3):
+        got = np.asarray(f(al, kk, ga)[j]) * np.ones_like(al)
+        assert np.all(np.abs(got - ref[j]) <= 1e-8 * np.abs(ref[j]) + 1e-11 * ref[0])
+    fg = A.fold_gamma(al, kk)
+    fin = np.isfinite(fg) & (fg > 0.5)
+    assert np.all(np.abs(f(al[fin], kk[fin], fg[fin])[2]) <= 1e-12 * ref[1][fin])
+    assert np.all(A.pole_series(al[fin], kk[fin], fg[fin])[2] <= 1e-10 * ref[1][fin])
+
+
+@settings(max_examples=60)
+@given(alpha=st.floats(np.log(0.02), np.log(5.0)), k=st.floats(np.log(0.01), np.log(10.0)),
+       gamma=st.floats(np.log(0.5), np.log(50.0)))
+def test_fold_scan_agrees_with_is_folded(alpha, k, gamma):
+    """The two-well criterion scanned in z (exact in the direction of (D, lambda)) against the two
+    proved mechanisms, log-uniform over 0.02 <= alpha <= 5, 0.01 <= k <= 10, 1/2 <= gamma <= 50."""
+    alpha, k, gamma = np.exp([alpha, k, gamma])
+    top = TippeTop.from_ratios(m=0.02, R=0.02, alpha=alpha, beta=1 / k, gamma=gamma)
+    assert A.fold_scan(alpha, k, gamma) == A.is_folded(top)
+
+
+def test_fold_scan_at_the_boundaries():
+    """Both boundaries are sharp for the scan: 1e-4 on either side of fold_gamma and of alpha = 1 + k."""
+    for al, k in ((0.3, 0.4), (0.05, 0.1), (0.9, 2.0), (2.5, 1.0)):
+        fg = float(A.fold_gamma(al, k))
+        if np.isfinite(fg) and fg > 0.5 and not al > 1 + k:
+            assert not A.fold_scan(al, k, fg * (1 - 1e-4)) and A.fold_scan(al, k, fg * (1 + 1e-4))
+    for k in (0.05, 0.3, 1.0):
+        g = 0.6 if float(A.fold_gamma(1 + k, k)) > 0.6 else None
+        assert g is not None
+        assert not A.fold_scan((1 + k) * (1 - 1e-4), k, g) and A.fold_scan((1 + k) * (1 + 1e-4), k, g)
+
+
+def test_fold_gamma_against_the_band():
+    """fold_gamma - (1 + alpha) = (1 + alpha)((1 + k)^2 - alpha^2) / e: below the band's top iff alpha > 1 + k."""
+    al, k = (x.ravel() for x in np.meshgrid(np.geomspace(0.02, 8, 60), np.geomspace(0.005, 20, 60)))
+    fg = A.fold_gamma(al, k)
+    e = (1 + al) * (2 + k) - k**2
+    ok = (e > 0) & (fg > 0.5)
+    gap = (1 + al[ok]) * ((1 + k[ok]) ** 2 - al[ok] ** 2) / e[ok]
+    assert np.all(np.abs(fg[ok] - (1 + al[ok]) - gap) <= 1e-10 * (1 + np.abs(gap)))
+    assert np.all((fg < 1 + al) == (al > 1 + k))
+
+
+#: the dense grids of the brute-force count of wells (theta, geometric towards both poles)
+BF_THETA = np.unique(np.concatenate([np.geomspace(1e-5, 0.05, 40), np.linspace(0.05, np.pi - 0.05, 1200),
+                                     np.pi - np.geomspace(1e-5, 0.05, 40)]))
+
+
+def _brute_force_wells(top):
+    """The most local minima of V over theta on BF_THETA, over 280 rays (D, lambda) (180 uniform, 100
+    clustered around both vertical-rotation lines) and 70 spins per ray (geometric over 7 decades)."""
+    psi = [np.linspace(0, np.pi, 180, endpoint=False)]
+    for pole in (1, -1):
+        p0 = np.arctan2(vertical_ratio(top, pole), 1.0)
+        dp = np.geomspace(1e-6, 0.05, 25)
+        psi += [p0 + dp, p0 - dp]
+    psi = np.concatenate(psi) % np.pi
+    lam, D = np.cos(psi)[:, None], np.sin(psi)[:, None]
+    U = top.mgR * (1 - top.alpha * np.cos(BF_THETA))
+    T = V_theta(top, BF_THETA[None, :], D, lam) - U
+    mid = (BF_THETA > 0.3) & (BF_THETA < np.pi - 0.3)
+    scale = top.mgR / np.abs(T[:, mid]).max(axis=1, keepdims=True)
+    most = 0
+    for f in np.geomspace(1e-2, 1e5, 70):
+        v = U + f * scale * T
+        most = max(most, int(((v[:, 1:-1] < v[:, :-2]) & (v[:, 1:-1] < v[:, 2:])).sum(axis=1).max()))
+    return most
+
+
+@pytest.mark.parametrize("p", [(0.07, 0.07, 3.2), (0.54, 0.03, 1.36), (2.5, 0.1, 2.2),
+                               (1.9, 0.5, 1.5), (1.25, 1.6, 0.57), (3.0, 5.0, 5.0)])
+def test_is_folded_against_a_brute_force_count_of_wells(p):
+    """An independent count of the wells of V (potential.V_theta on dense grids of theta, rays and spins)
+    against is_folded, on tops of 0.05 <= alpha <= 3, 0.03 <= k <= 5, 1/2 <= gamma <= 5 that are not
+    next to a boundary (gamma / fold_gamma outside (0.9, 1.4), alpha / (1 + k) outside (0.9, 1.1): a
+    grid cannot see the thin folds there)."""
+    al, k, ga = p
+    top = TippeTop.from_ratios(m=1.0, R=1.0, alpha=al, beta=1 / k, gamma=ga, g=1.0)
+    r = ga / float(A.fold_gamma(al, k))
+    assert not 0.9 < r < 1.4 and not 0.9 < al / (1 + k) < 1.1
+    assert (_brute_force_wells(top) >= 2) == A.is_folded(top)

@@ -50,7 +50,9 @@ __all__ = [
 ]
 
 from .folds import (  # noqa: E402,F401
-    pole_series, fold_gamma, h_turning_point, is_folded, maxwell_threshold,
+    pole_series, pole_series_closed_form, fold_gamma, h_turning_point, is_folded, maxwell_threshold,
+    kinetic_forms, fold_witness, FOLD_SCAN_Z, fold_scan,
 )
 
-__all__ += ["pole_series", "fold_gamma", "h_turning_point", "is_folded", "maxwell_threshold"]
+__all__ += ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_point", "is_folded",
+            "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]

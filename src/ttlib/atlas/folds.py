@@ -24,12 +24,16 @@ exactly for those tops.  Two mechanisms are proved here:
    proposition of the folds chapter), :math:`Q_z` has three zeros on that ray: Q itself has two
    wells, and so has V for large λ.
 
-The sign test :func:`is_folded` combines both; a grid scan of the criterion above over
-:math:`0.02 \le \alpha \le 5`, :math:`0.02 \le k \le 5`, :math:`1/2 \le \gamma \le 50` found no
-folded top outside them (the folds chapter, and ``tests/test_folds.py``).
+The sign test :func:`is_folded` combines both.  Whether there is a third mechanism is not
+proved: :func:`fold_scan` tests the criterion itself (exactly in the direction of (D, λ), by the
+factorisation :math:`\partial_z(V - U) = N(c_1N + c_2D)` of :func:`kinetic_forms`, on a z grid),
+and it agrees with :func:`is_folded` on every top tried: 2000 random tops log-uniform in
+:math:`0.02 \le \alpha \le 5`, :math:`0.01 \le k \le 10`, :math:`1/2 \le \gamma \le 50` (the folds
+chapter), and in ``tests/test_folds.py`` a brute-force count of the wells of V on dense grids.
 """
 from __future__ import annotations
 
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -41,11 +45,12 @@ from ..validation import check_finite
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
-__all__ = ["pole_series", "fold_gamma", "h_turning_point", "is_folded", "maxwell_threshold"]
+__all__ = ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_point", "is_folded",
+           "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]
 
 #: points on the circle of Cauchy's integral in :func:`pole_series`
 CAUCHY_POINTS = 64
-#: its radius in t = 1 + cos θ
+#: its largest radius in t = 1 + cos θ (at most half the distance to the nearest zero of d)
 CAUCHY_RADIUS = 0.05
 
 
@@ -83,7 +88,8 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
 
     :math:`Q = w_0 + w_1 t + w_2 t^2 + \dots`, :math:`t = 1 + \cos\theta`, in units of
     :math:`1/(mR^2)`; Q is analytic in t there (N ∝ t), and the coefficients are computed by
-    Cauchy's integral on the circle :math:`|t| = 0.05` (a discrete Fourier transform of
+    Cauchy's integral on the circle :math:`|t| = \rho`, ρ = 0.05 or half the distance to the nearest
+    complex zero of d if that is smaller (a discrete Fourier transform of
     ``CAUCHY_POINTS`` (64) values; relative error ~1e-13, checked against 40-digit mpmath in
     the tests).  In closed form :math:`w_0 = 1/(2k(1+\alpha)^2)` (the spin energy
     :math:`D^2/(2I_3 d(-1))` with :math:`D = r_-\lambda`) and
@@ -121,22 +127,100 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
     if not 1 <= int(order) <= 8:
         raise ValueError(f"order must be between 1 and 8, got {order!r}")
     alpha, k, gamma = np.broadcast_arrays(alpha, k, gamma)
+    # d(z) k = (1 - gamma) z^2 - 2 alpha z + alpha^2 + gamma (1 + k): its zeros bound the radius
+    roots = np.stack([np.polynomial.polynomial.polyroots([a * a + g * (1 + kk), -2 * a, 1 - g])
+                      if g != 1 else np.array([(a * a + g * (1 + kk)) / (2 * a), np.inf])
+                      for a, kk, g in zip(alpha.ravel(), k.ravel(), gamma.ravel())]).reshape(alpha.shape + (2,))
+    rho = np.minimum(CAUCHY_RADIUS, 0.5 * np.abs(roots + 1).min(axis=-1))[..., None]
     u = np.exp(2j * np.pi * np.arange(CAUCHY_POINTS) / CAUCHY_POINTS)
-    vals = _Q_line(alpha[..., None], k[..., None], gamma[..., None], CAUCHY_RADIUS * u)
+    vals = _Q_line(alpha[..., None], k[..., None], gamma[..., None], rho * u)
     c = np.fft.fft(vals, axis=-1) / CAUCHY_POINTS
-    return np.stack([(c[..., j] / CAUCHY_RADIUS**j).real for j in range(int(order))])
+    return np.stack([(c[..., j] / rho[..., 0]**j).real for j in range(int(order))])
+
+
+def _kinetic_factors(z, al, k, ga):
+    r"""sympy: c1, c2 and h of :math:`Q_z = c_1N^2 + c_2ND` (units mR² = 1; :func:`kinetic_forms`)."""
+    import sympy as sp
+
+    s2 = (1 - z) * (1 + z)
+    sd = sp.sqrt(ga + ((al - z) ** 2 + ga * s2) / k)
+    c1 = -(al * z**2 - (al**2 + ga * k + 1) * z + al) / (ga**2 * k**2 * s2**2)
+    c2 = -(1 + k - al * z) / (ga * k**2 * s2 * sd)
+    return c1, c2, (al - z) / sd
+
+
+@lru_cache(maxsize=None)
+def _pole_series_closed_form():
+    import sympy as sp
+
+    t, al, k, ga = sp.symbols("t alpha k gamma", positive=True)
+    c1, c2, h = _kinetic_factors(-1 + t, al, k, ga)
+    r = -sp.sqrt(ga + (al + 1) ** 2 / k) / (al + 1)
+    n = 1 + r * h                                        # N / lambda on the line, n(t = 0) = 0
+    n1 = sp.factor(sp.diff(n, t).subs(t, 0))
+    n2 = sp.factor(sp.diff(n, t, 2).subs(t, 0) / 2)
+    # c1 ~ 1/t^2 and c2 ~ 1/t cancel against n^2 and n = t (n1 + n2 t + ...)
+    Qt = sp.cancel(c1 * t**2) * (n1 + n2 * t) ** 2 + sp.cancel(c2 * t) * r * (n1 + n2 * t)
+    w0 = sp.factor(r**2 / (2 * k * (ga + (al + 1) ** 2 / k)))     # D^2/(2 I3 d(-1)), D = r lambda
+    return w0, sp.factor(Qt.subs(t, 0)), sp.factor(sp.diff(Qt, t).subs(t, 0) / 2)
+
+
+def pole_series_closed_form() -> tuple:
+    r"""The coefficients :math:`w_0, w_1, w_2` of :func:`pole_series` in closed form, derived with sympy.
+
+    On the line :math:`D = r_-\lambda` (units :math:`mR^2 = 1`, :math:`\lambda = 1`) the
+    factorisation :math:`Q_z = c_1N^2 + c_2ND` of :func:`kinetic_forms` gives
+    :math:`Q_z = c_1 n^2 + c_2 r n`, :math:`n = 1 + r h(z)`, :math:`n(-1) = 0`.  With
+    :math:`z = -1 + t`, :math:`c_1 \propto t^{-2}` and :math:`c_2 \propto t^{-1}` cancel against
+    :math:`n^2` and :math:`n`, and the Taylor coefficients :math:`n_1, n_2` of n give
+    :math:`w_1 = Q_t(0)`, :math:`w_2 = Q_{tt}(0)/2`:
+
+    .. math::
+
+       w_1 &= \frac{(1 + \alpha + k)^2}{4k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)},\qquad
+       w_2 = \frac{(1 + \alpha + k)\,F}{8k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)^2},\\
+       F &= (1+\alpha)\bigl[(3-\alpha)(1+\alpha) + (3+\alpha)k\bigr]
+            - \gamma\bigl[(1+\alpha)(2 + k) - k^2\bigr].
+
+    F is linear in γ, so :math:`w_2` changes sign at most once in γ (:func:`fold_gamma`).
+
+    Returns
+    -------
+    w0, w1, w2 : sympy.Expr
+        In positive symbols ``alpha, k, gamma`` [1/(mR²)]; the derivation takes about 2 s
+        (cached).
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> w0, w1, w2 = pole_series_closed_form()
+    >>> a, k, g = sp.symbols("alpha k gamma", positive=True)
+    >>> w0
+    1/(2*k*(alpha + 1)**2)
+    >>> F = (1 + a) * ((3 - a) * (1 + a) + (3 + a) * k) - g * ((1 + a) * (2 + k) - k**2)
+    >>> sp.simplify(w2 - (1 + a + k) * F / (8 * k**2 * (1 + a)**2 * ((1 + a)**2 + g * k)**2))
+    0
+    """
+    return _pole_series_closed_form()
 
 
 def fold_gamma(alpha: ArrayLike, k: ArrayLike) -> NDArray:
     r"""The smallest γ = I1/I3 at which tops with this α and k have a folded surface next to the θ = π line.
 
-    The root in γ of :math:`w_2(\alpha, k, \gamma) = 0` (:func:`pole_series`): for larger γ,
-    :math:`w_2 < 0` and the inverted spin becomes a local minimum at :math:`\lambda_c` by a
-    subcritical bifurcation, while the global minimum of V stays in another well (up to the
-    Maxwell point, :func:`maxwell_threshold`).  On the scanned range
-    (:math:`0.02 \le \alpha, k \le 5`, :math:`1/2 \le \gamma \le 200`) :math:`w_2` changes sign at
-    most once in γ, from + to −; 0.5 is returned where :math:`w_2 < 0` already at γ = 1/2, ``inf``
-    where :math:`w_2 > 0` up to γ = 1e6.  Vectorised.
+    The root in γ of :math:`w_2(\alpha, k, \gamma) = 0` (:func:`pole_series_closed_form`): w₂ has the
+    sign of :math:`F = n(\alpha, k) - \gamma\,e(\alpha, k)`, linear in γ, with
+    :math:`n = (1+\alpha)[(3-\alpha)(1+\alpha) + (3+\alpha)k]` and :math:`e = (1+\alpha)(2+k) - k^2`, so
+
+    .. math::
+
+       \gamma_{\rm fold} = \begin{cases} \max(1/2,\ n/e) & e > 0,\\ \infty & e \le 0\end{cases}
+
+    (for :math:`e \le 0`, :math:`k > 1 + \alpha` and :math:`n > 6(1+\alpha)^2 > 0`: w₂ > 0 for every γ;
+    :math:`n \le 0`, possible only for α > 3, gives 1/2).  For γ > γ_fold, :math:`w_2 < 0` and the
+    inverted spin becomes a local minimum at :math:`\lambda_c` by a subcritical bifurcation, while the
+    global minimum of V stays in another well (up to the Maxwell point, :func:`maxwell_threshold`).
+    Moreover :math:`\gamma_{\rm fold} - (1+\alpha) = (1+\alpha)[(1+k)^2 - \alpha^2]/e` where e > 0 and n/e > 1/2, so
+    :math:`\gamma_{\rm fold} < 1 + \alpha` iff :math:`\alpha > 1 + k`.  Vectorised.
 
     Parameters
     ----------
@@ -159,28 +243,11 @@ def fold_gamma(alpha: ArrayLike, k: ArrayLike) -> NDArray:
     >>> round(float(g), 4), bool(abs(pole_series(0.3, 0.4, g)[2]) < 1e-12)
     (2.1213, True)
     """
-    from scipy.optimize import elementwise
-
     alpha, k = _check_ratios(alpha, k)
-    alpha, k = np.broadcast_arrays(alpha, k)
-    shape = alpha.shape
-    a, kk = alpha.ravel(), k.ravel()
-    out = np.full(a.shape, np.inf)
-    w2_low = pole_series(a, kk, 0.5)[2]
-    out[w2_low <= 0] = 0.5
-    hi = np.full(a.shape, 1.0)
-    todo = w2_low > 0
-    while np.any(todo & (hi < 1e6)):
-        still = todo & (pole_series(a, kk, hi)[2] > 0)
-        hi = np.where(still, 2 * hi, hi)
-        todo = still
-    go = (w2_low > 0) & ~todo
-    if np.any(go):
-        res = elementwise.find_root(lambda lg, aa, kv: pole_series(aa, kv, np.exp(lg))[2],
-                                    (np.full(go.sum(), np.log(0.5)), np.log(hi[go])), args=(a[go], kk[go]),
-                                    tolerances=dict(xatol=1e-14, xrtol=0.0))
-        out[go] = np.exp(res.x)
-    out = out.reshape(shape)
+    n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
+    e = (1 + alpha) * (2 + k) - k**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.where(e > 0, np.maximum(0.5, n / e), np.inf)
     return out[()] if out.ndim == 0 else out
 
 
@@ -218,12 +285,180 @@ def h_turning_point(alpha: ArrayLike, k: ArrayLike) -> NDArray:
     return out[()] if out.ndim == 0 else out
 
 
+@lru_cache(maxsize=None)
+def _kinetic_forms_numeric():
+    import sympy as sp
+
+    z, al, k, ga = sp.symbols("z alpha k gamma", real=True)
+    c1, c2, h = _kinetic_factors(z, al, k, ga)
+    hz = sp.diff(h, z)
+    rows = [[c1, c2, sp.Integer(0)]]                            # Q_z = c1 N^2 + c2 N D
+    for _ in range(2):                                          # d/dz at fixed (lambda, D): N_z = h' D
+        A, B, C = rows[-1]
+        rows.append([sp.diff(A, z), 2 * A * hz + sp.diff(B, z), B * hz + sp.diff(C, z)])
+    return sp.lambdify((z, al, k, ga), rows, "numpy")
+
+
+def kinetic_forms(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: ArrayLike) -> NDArray:
+    r""":math:`Q_z, Q_{zz}, Q_{zzz}` at each z as quadratic forms in :math:`(N, D)`, :math:`N = \lambda + h(z)D`.
+
+    Q is the kinetic part of V (:math:`V = U + \lambda^2 Q`, here written for the pair (λ, D)
+    itself: :math:`V - U` is a quadratic form in (λ, D) with z-dependent coefficients,
+    :func:`ttlib.potential.V_coefficients`).  Its z-derivative factorises,
+
+    .. math::
+
+       \partial_z(V - U) = c_1 N^2 + c_2 N D
+         = N\,(c_1 N + c_2 D),\qquad
+       c_1 = -\frac{\alpha z^2 - (1 + \alpha^2 + \gamma k)z + \alpha}{\gamma^2k^2(1-z^2)^2},\quad
+       c_2 = -\frac{1 + k - \alpha z}{\gamma k^2 (1-z^2)\sqrt{d}}
+
+    (units :math:`mR^2 = 1`; the :math:`D^2` term vanishes identically because
+    :math:`k_3' + k_2 q' = 0` for the :func:`ttlib.potential.n_form` coefficients, which is statement
+    (ii) of the cusp proposition: :math:`\partial_z(V - U) = 0` wherever N = 0).  The second and third
+    derivatives are sympy derivatives of this, re-expressed in (N, D) at the same z (a change of basis
+    of the pair (λ, D) that is regular at every z and keeps the coefficients accurate next to the poles).
+
+    Parameters
+    ----------
+    alpha, k, gamma : float
+        :math:`\alpha > 0`, :math:`k = I_3/(mR^2) > 0`, :math:`\gamma = I_1/I_3 \ge 1/2`.
+    z : array_like
+        :math:`\cos\theta` in (−1, 1).
+
+    Returns
+    -------
+    ndarray, shape ``(3, 3) + z.shape``
+        ``[j, :]`` the coefficients :math:`(N^2, ND, D^2)` of :math:`\partial_z^{j+1}(V - U)`
+        [1/(mR²)]; ``[0, 2]`` is 0.
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> from ttlib import DEFAULT_TOP as top
+    >>> from ttlib.potential import dV_dz, h_ratio
+    >>> F = kinetic_forms(0.3, 0.4, 0.94, 0.2)
+    >>> D, lam = 1e-4, 3e-4
+    >>> N = lam + float(h_ratio(top, 0.2)) * D
+    >>> Qz = (F[0, 0] * N**2 + F[0, 1] * N * D) / (top.m * top.R**2)
+    >>> bool(abs(Qz - (dV_dz(top, 0.2, D, lam) + top.alpha * top.mgR)) < 1e-12 * abs(Qz))
+    True
+    """
+    alpha, k, gamma = (float(x) for x in _check_ratios(alpha, k, gamma))
+    z = np.asarray(check_finite("z", z), dtype=float)
+    if np.any(np.abs(z) >= 1):
+        raise ValueError("z must lie in (-1, 1)")
+    rows = _kinetic_forms_numeric()(z, alpha, k, gamma)
+    return np.array([[np.broadcast_to(np.asarray(c, float), z.shape) for c in row] for row in rows])
+
+
+def _form_roots(a, b, c):
+    """Angles ψ in (0, π] of the roots of a cos²ψ + b cosψ sinψ + c sin²ψ (NaN where none)."""
+    disc = b * b - 4 * a * c
+    sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = -0.5 * (b + np.copysign(sq, b))
+        u = np.stack([q / a, c / q], axis=-1)                   # cot ψ = N/D of the roots
+    psi = np.arctan2(1.0, u)
+    psi[..., 0] = np.where(a == 0, np.pi, psi[..., 0])          # a = 0: D = 0 is a root
+    return np.where(np.isfinite(u) | (a == 0)[..., None], psi, np.nan)
+
+
+def fold_witness(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: ArrayLike) -> NDArray:
+    r"""Whether some ray (D : λ) has :math:`Q_z > 0` and :math:`Q_{zz} < 0` at the latitude z.
+
+    The criterion of the two-well proposition of the folds chapter, decided exactly in the
+    direction: at fixed z, :math:`Q_z` and :math:`Q_{zz}` are binary quadratic forms in (N, D)
+    (:func:`kinetic_forms`), whose signs can change only at their (at most four) roots on the
+    circle of directions :math:`(N, D) = (\cos\psi, \sin\psi)`; both are evaluated between
+    consecutive roots.  A top is folded iff the witness holds at some z (the folds chapter).
+
+    Parameters
+    ----------
+    alpha, k, gamma : float
+        :math:`\alpha > 0`, :math:`k = I_3/(mR^2) > 0`, :math:`\gamma = I_1/I_3 \ge 1/2`.
+    z : array_like
+        :math:`\cos\theta` in (−1, 1).
+
+    Returns
+    -------
+    ndarray of bool, the shape of ``z``
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> z = FOLD_SCAN_Z
+    >>> bool(fold_witness(0.3, 0.4, 0.94, z).any()), bool(fold_witness(0.3, 0.4, 5.0, z).any())
+    (False, True)
+    """
+    F = kinetic_forms(alpha, k, gamma, z)
+    ang = np.sort(np.concatenate([_form_roots(*F[0]), _form_roots(*F[1]),
+                                  np.full(F.shape[2:] + (1,), np.pi)], axis=-1), axis=-1)
+    # midpoints of consecutive angles (NaNs sort last), and of the last one and the first + π
+    mids = 0.5 * (ang + np.concatenate([ang[..., 1:], np.full(ang.shape[:-1] + (1,), np.nan)], axis=-1))
+    n_ang = np.sum(np.isfinite(ang), axis=-1)
+    last = np.take_along_axis(ang, (n_ang - 1)[..., None], axis=-1)[..., 0]
+    mids[..., -1] = 0.5 * (last + ang[..., 0] + np.pi)
+    Nn, Dd = np.cos(mids), np.sin(mids)
+
+    def form(j):
+        return F[j, 0][..., None] * Nn**2 + F[j, 1][..., None] * Nn * Dd + F[j, 2][..., None] * Dd**2
+    return np.any((form(0) > 0) & (form(1) < 0), axis=-1)
+
+
+#: the z grid of :func:`fold_scan`: 4001 uniform points on [−0.99, 0.99] and 80 geometric ones
+#: towards each pole, from 1 − |z| = 0.01 down to 1e-8
+FOLD_SCAN_Z: NDArray = np.unique(np.concatenate([
+    -1 + np.geomspace(1e-8, 0.01, 80), np.linspace(-0.99, 0.99, 4001), 1 - np.geomspace(1e-8, 0.01, 80)]))
+
+
+def fold_scan(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: ArrayLike | None = None) -> bool:
+    r"""Whether :func:`fold_witness` holds somewhere on a z grid: the two-well criterion, scanned.
+
+    Independent of the mechanisms of :func:`is_folded` (it tests the criterion itself, exactly in
+    the direction of (D, λ), on the grid in z).  It can miss only folds whose witness set lies
+    between grid points: next to a pole closer than 1e-8 in z, or in a gap of the grid.
+
+    Parameters
+    ----------
+    alpha, k, gamma : float
+        :math:`\alpha > 0`, :math:`k = I_3/(mR^2) > 0`, :math:`\gamma = I_1/I_3 \ge 1/2`.
+    z : array_like, optional
+        The grid, in (−1, 1); default :data:`FOLD_SCAN_Z`.
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> fold_scan(0.3, 0.4, 0.94), fold_scan(2.0, 0.3, 1.0)
+    (False, True)
+    """
+    return bool(fold_witness(alpha, k, gamma, FOLD_SCAN_Z if z is None else z).any())
+
+
 def is_folded(top: "TippeTop") -> bool:
     r"""Whether the minimal surface of the top folds by one of the two proved mechanisms.
 
     True iff :math:`\gamma > ` :func:`fold_gamma` (α, k) (at the inverted pole) or
     :math:`\alpha > 1 + k` (two cusp latitudes, :func:`h_turning_point`).  Both are sufficient
-    (proved in the module docstring); on the scanned range no other folded top was found.
+    (proved in the module docstring).  That they are also necessary is checked, not proved:
+    :func:`fold_scan`, which tests the two-well criterion directly, agrees with it on every top
+    sampled (the module docstring gives the ranges).
 
     Parameters
     ----------
