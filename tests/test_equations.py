@@ -10,12 +10,12 @@ from ttlib import symbolic as S
 from ttlib.equations import rolling_kernel
 from ttlib.kinematics import moving_frame
 
-from conftest import euler_states, tops
+from conftest import any_tops, euler_states
 
 
 @given(st.data())
 def test_conversions_round_trip(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     back = vector_to_euler(euler_to_vector(y), psi=y[2])
     wrap = lambda x: (x + np.pi) % (2 * np.pi) - np.pi  # noqa: E731
@@ -34,7 +34,7 @@ def test_frame_is_the_papers():
 @given(st.data())
 def test_vector_and_euler_forms_agree(data):
     """d/dt of the vector state computed by the chain rule from euler_rhs equals vector_rhs."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     dy = equations.euler_rhs(top, 0.0, y)
     th, ph, _, thd, phd, w3 = y
@@ -55,7 +55,7 @@ def test_vector_and_euler_forms_agree(data):
 
 @given(st.data())
 def test_vectorised_rhs_matches_scalar_calls(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     ys = np.array([data.draw(euler_states(top)) for _ in range(4)]).T
     batch = equations.euler_rhs(top, 0.0, ys)
     single = np.array([equations.euler_rhs(top, 0.0, ys[:, i]) for i in range(4)]).T
@@ -67,7 +67,7 @@ def test_vectorised_rhs_matches_scalar_calls(data):
 
 @given(st.data())
 def test_fast_kernel_matches_linear_algebra(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     x = np.concatenate([euler_to_vector(y), [0.3, -0.2, 0.1]])
     k = np.array(rolling_kernel(top)(x))

@@ -7,12 +7,12 @@ from ttlib import DEFAULT_TOP, euler_to_vector
 from ttlib import symbolic as S
 from ttlib.integrals import integrals, vector_integrals
 
-from conftest import euler_states, tops
+from conftest import any_tops, euler_states
 
 
 @given(st.data())
 def test_coordinate_and_vector_formulas_agree(data):
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     Dv, lamv, Ev = vector_integrals(top, euler_to_vector(y))
@@ -85,7 +85,7 @@ def _at_state(expr, top, y):
 def test_paper_integrals_and_jellett_coordinate_form_against_the_numerical_integrals(data):
     """symbolic.paper_integrals (E, D as printed) and symbolic.jellett_coordinate_form, evaluated at a state,
     equal integrals.integrals; and they simplify to the vector-built expressions (D, E) and -L.a/R (lambda)."""
-    top = data.draw(tops())
+    top = data.draw(any_tops())
     y = data.draw(euler_states(top))
     D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
     printed = S.paper_integrals()

@@ -9,7 +9,7 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings, strategies as st
 
-from conftest import tops
+from conftest import any_tops
 from ttlib import DEFAULT_TOP, TippeTop
 from ttlib import asymptotics, atlas, special, stability as St, symbolic as Sy
 from ttlib import simulation
@@ -60,7 +60,7 @@ def test_energy_criterion_numeric():
         assert float(en["d2V"].subs({**_params(TOP), w: omega3})) == pytest.approx(fd, rel=1e-5)
 
 
-@given(tops(), st.floats(0.5, 3.0))
+@given(any_tops(), st.floats(0.5, 3.0))
 def test_eigenvalues_cross_at_threshold(top, scale):
     """Numerical Jacobian: unstable (Re s > 0) just below the threshold, purely imaginary just above."""
     wc = St.vertical_spin_threshold(top, -1)
@@ -112,7 +112,7 @@ def test_tumbling_motion():
 
 
 @settings(max_examples=20)
-@given(tops(), st.floats(0.2, np.pi - 0.2), st.floats(0.5, 6.0), st.sampled_from([1, -1]))
+@given(any_tops(), st.floats(0.2, np.pi - 0.2), st.floats(0.5, 6.0), st.sampled_from([1, -1]))
 def test_precession_eigenvalues(top, theta0, k, sign):
     """Linearised precession: eigenvalues 0, 0, s with s^2 = -V''(theta0) / (2 g), V at the precession's D, lambda."""
     phid = sign * k * np.sqrt(top.g / top.R)
@@ -177,7 +177,7 @@ def test_tumbling_integrals_vectorised():
                                   asymptotics.vertical_spin_lambda_threshold(TOP, -1)], rtol=1e-12)
 
 
-@given(tops())
+@given(any_tops())
 def test_resting_top_is_stable(top):
     """No spin at theta = 0: a double pair s^2 = -m g R alpha / (I1 + m R^2 (1 - alpha)^2), stable (no rounding flip)."""
     assert St.vertical_spin_stable(top, 0.0, 1)

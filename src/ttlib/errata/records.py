@@ -446,7 +446,7 @@ ERRATA: tuple[Erratum, ...] = (
             "claim fails", EXACT_SQRT, check_list_f_cusps,
             note="theta_1 <= theta_2. Unlike the standing Lagrange top, whose cusps lie on the upper circle, the "
                  "rolling top's lie on the lower circle theta_2, where its centre of mass is highest. Proved for "
-                 "every top (book chapter 9): at theta_dot = phi_dot = 0 equation (2.2) gives theta_ddot = "
+                 "every top (book chapter 2, the proposition on the axis at rest, and chapter 6): at theta_dot = phi_dot = 0 equation (2.2) gives theta_ddot = "
                  "-mgR alpha sin(theta)/(I1 + mR^2((alpha - cos theta)^2 + sin^2 theta)) < 0, so the cusp is a "
                  "maximum of theta; the same argument gives dV/dtheta = mgR alpha sin(theta) > 0 there, so no "
                  "precession has phi_dot = 0. The sampled states agree."),
