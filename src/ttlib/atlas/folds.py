@@ -177,10 +177,10 @@ def pole_series_closed_form() -> tuple:
 
     .. math::
 
-       w_1 &= \frac{(1 + \alpha + k)^2}{4k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)},\qquad
-       w_2 = \frac{(1 + \alpha + k)\,F}{8k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)^2},\\
-       F &= (1+\alpha)\bigl[(3-\alpha)(1+\alpha) + (3+\alpha)k\bigr]
-            - \gamma\bigl[(1+\alpha)(2 + k) - k^2\bigr].
+       w_1 &= \frac{(1 + \alpha + k)^2}{4k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)},\\
+       w_2 &= \frac{(1 + \alpha + k)\,F}{8k^2(1+\alpha)^2\,((1+\alpha)^2 + \gamma k)^2},\\
+       F &= (1+\alpha)\bigl[(3-\alpha)(1+\alpha) + (3+\alpha)k\bigr]\\
+         &\quad - \gamma\bigl[(1+\alpha)(2 + k) - k^2\bigr].
 
     F is linear in γ, so :math:`w_2` changes sign at most once in γ (:func:`fold_gamma`).
 
@@ -308,10 +308,9 @@ def kinetic_forms(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: ArrayLike
 
     .. math::
 
-       \partial_z(V - U) = c_1 N^2 + c_2 N D
-         = N\,(c_1 N + c_2 D),\qquad
-       c_1 = -\frac{\alpha z^2 - (1 + \alpha^2 + \gamma k)z + \alpha}{\gamma^2k^2(1-z^2)^2},\quad
-       c_2 = -\frac{1 + k - \alpha z}{\gamma k^2 (1-z^2)\sqrt{d}}
+       \partial_z(V - U) &= c_1 N^2 + c_2 N D = N\,(c_1 N + c_2 D),\\
+       c_1 &= -\frac{\alpha z^2 - (1 + \alpha^2 + \gamma k)z + \alpha}{\gamma^2k^2(1-z^2)^2},\\
+       c_2 &= -\frac{1 + k - \alpha z}{\gamma k^2 (1-z^2)\sqrt{d}}
 
     (units :math:`mR^2 = 1`; the :math:`D^2` term vanishes identically because
     :math:`k_3' + k_2 q' = 0` for the :func:`ttlib.potential.n_form` coefficients, which is statement
