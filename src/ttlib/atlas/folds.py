@@ -21,15 +21,17 @@ exactly for those tops.  Two mechanisms are proved here:
 2. **by the cusp latitudes** (:func:`h_turning_point`): if :math:`\alpha > 1 + k`,
    :math:`k = I_3/(mR^2)`, then :math:`h(z) = (\alpha - z)/\sqrt{d}` is not monotone, some ray has
    two latitudes with φ̇ = 0, and since :math:`Q_z = 0` wherever φ̇ = 0 (the cusp
-   proposition of the folds chapter), :math:`Q_z` has three zeros on that ray: Q itself has two
+   proposition of the atlas chapter; :func:`kinetic_forms`), :math:`Q_z` has three zeros on that ray: Q itself has two
    wells, and so has V for large λ.
 
 The sign test :func:`is_folded` combines both.  Whether there is a third mechanism is not
 proved: :func:`fold_scan` tests the criterion itself (exactly in the direction of (D, λ), by the
 factorisation :math:`\partial_z(V - U) = N(c_1N + c_2D)` of :func:`kinetic_forms`, on a z grid),
-and it agrees with :func:`is_folded` on every top tried: 2000 random tops log-uniform in
+and it agrees with :func:`is_folded` on every top tried: 600 random tops log-uniform in
 :math:`0.02 \le \alpha \le 5`, :math:`0.01 \le k \le 10`, :math:`1/2 \le \gamma \le 50` (the folds
-chapter), and in ``tests/test_folds.py`` a brute-force count of the wells of V on dense grids.
+chapter) and 60 more in ``tests/test_folds.py``, where a brute-force count of the wells of V on
+dense grids also agrees with it on six tops with :math:`\alpha \le 3`, :math:`\gamma \le 5` away from
+the boundaries.
 """
 from __future__ import annotations
 
