@@ -341,3 +341,21 @@ def test_turning_points_of_a_nearly_resting_top_are_numbers(omega3):
     th1, th2 = S.turning_points(top, D, lam, E, theta0=1.0)
     assert th1 == 0.0
     assert th2 == pytest.approx(1.0, abs=1e-12)
+
+
+def test_nutation_period_of_a_motion_that_grazes_both_poles():
+    """A folded top (alpha = 1.94 > 1 + k) whose axis passes within 3e-9 rad of the upper pole
+    and 4e-8 rad of the lower one: without break points near the poles, quad missed the
+    integrand's narrow features there by 2.7e-10 of T while reporting an error of 1e-14.
+    The quadrature must agree with the simulated period (20 nutations) to 1e-10."""
+    top = TippeTop(m=0.3670820278907069, R=0.05047853758897142, alpha=1.938495211861618,
+                   I1=0.00021563917445095783, I3=0.00021563917445095783)
+    y = np.array([1.10675099, 1.57408187, -1.23144038, 21.7362484, 0.0, 9.51308989e-07])
+    D, lam, E = integrals(top, y[0], y[3], y[4], y[5])
+    th1, th2 = S.turning_points(top, D, lam, E, theta0=y[0])
+    assert th1 < 1e-8 and np.pi - th2 < 1e-7
+    T = S.nutation_period(top, D, lam, E, theta0=y[0])
+    events = axis_turning_times(top, y, 21 * T)
+    assert len(events) == 21
+    measured = (events[-1] - events[0]) / (len(events) - 1)
+    assert abs(measured - T) <= 1e-10 * T

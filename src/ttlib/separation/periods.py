@@ -121,8 +121,25 @@ def _quad_integrand(top, D, lam, E, th1, th2):
     return f, float(c), float(h)
 
 
-def _quad(f, what: str) -> float:
-    val, _ = quad(f, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200)
+def _pole_breaks(c: float, h: float) -> list[float]:
+    """Break points of u for ``quad`` where the motion passes close to a pole.
+
+    At a turning point a distance δ ≪ h from a pole, the integrand changes on
+    the scale θ − θ_turn ~ δ, i.e. on |u ∓ π/2| ~ √(2δ/h), which Gauss–Kronrod
+    misses without break points (error ~1e-10 relative, not seen in quad's own
+    error estimate).  The points are geometric, from that scale up to 0.3."""
+    pts = []
+    for dist, end in ((c - h, -1.0), (np.pi - c - h, 1.0)):
+        if 0.0 < dist < 1e-2 * h:
+            du = np.sqrt(2.0 * dist / h)
+            while du < 0.3:
+                pts.append(end * (np.pi / 2 - du))
+                du *= 4.0
+    return sorted(pts)
+
+
+def _quad(f, what: str, breaks: list[float] | None = None) -> float:
+    val, _ = quad(f, -np.pi / 2, np.pi / 2, epsabs=0.0, epsrel=1e-12, limit=200, points=breaks or None)
     if not np.isfinite(val):
         raise RuntimeError(f"the quadrature for the {what} did not give a finite value")
     return val
@@ -169,8 +186,8 @@ def nutation_period(top: "TippeTop", D: float, lam: float, E: float,
     if th2 - th1 < 1e-7:
         raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad: "
                          "no nutation period is defined by this quadrature")
-    f, _, _ = _quad_integrand(top, D, lam, E, th1, th2)
-    return 2.0 * _quad(f, "nutation period")
+    f, c, h = _quad_integrand(top, D, lam, E, th1, th2)
+    return 2.0 * _quad(f, "nutation period", _pole_breaks(c, h))
 
 
 def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
@@ -210,9 +227,10 @@ def precession_per_period(top: "TippeTop", D: float, lam: float, E: float,
                          "the advance of phi per period is not defined")
     if th2 - th1 < 1e-7:
         raise ValueError("the motion is (numerically) a precession, theta2 - theta1 < 1e-7 rad")
-    f, _, _ = _quad_integrand(top, D, lam, E, th1, th2)
-    a = _quad(lambda u: f(u, lambda th: float(rates(top, th, D, lam)[1])), "advance of phi")
-    b = _quad(lambda u: f(u, lambda th: float(rates(top, th, D, lam)[2])), "advance of psi")
+    f, c, h = _quad_integrand(top, D, lam, E, th1, th2)
+    breaks = _pole_breaks(c, h)
+    a = _quad(lambda u: f(u, lambda th: float(rates(top, th, D, lam)[1])), "advance of phi", breaks)
+    b = _quad(lambda u: f(u, lambda th: float(rates(top, th, D, lam)[2])), "advance of psi", breaks)
     return 2.0 * a, 2.0 * b
 
 
