@@ -1,6 +1,8 @@
 r"""Sympy results of chapter 7 rewritten in the abbreviations K and J, so that they fit the page."""
 from __future__ import annotations
 
+from ..stability import pole_abbreviations
+
 __all__ = ["feasibility_in_K_J"]
 
 
@@ -50,6 +52,7 @@ def feasibility_in_K_J(expr, sigma: int):
     R = names.get("R", sp.Symbol("R", positive=True))
     al = names.get("alpha", sp.Symbol("alpha", positive=True))
     K, J = sp.symbols("K J", positive=True)
-    back = {I1: K - m * R**2 * (al - sigma) ** 2, I3: J - m * R**2 * (1 - sigma * al)}
+    K_of, J_of = pole_abbreviations(m, R, al, I1, I3, sigma)   # linear in I1 and I3, coefficient 1
+    back = {I1: K - (K_of - I1), I3: J - (J_of - I3)}
     num, den = sp.fraction(sp.together(sp.factor(expr)))
     return sp.factor(sp.expand(num.subs(back))) / sp.factor(sp.expand(den.subs(back)))

@@ -51,7 +51,7 @@ from .precessions import (  # noqa: F401 - the public API of ttlib.stability
     tumbling_rates, tumbling_state,
 )
 from .vertical_spins import (  # noqa: F401
-    perturbed_vertical_spin, vertical_spin_characteristic, vertical_spin_coefficients, vertical_spin_eigenvalues,
+    perturbed_vertical_spin, pole_abbreviations, vertical_spin_characteristic, vertical_spin_coefficients, vertical_spin_eigenvalues,
     vertical_spin_energy_criterion, vertical_spin_jacobian, vertical_spin_stable, vertical_spin_threshold,
     vertical_spin_threshold_symbolic,
 )
@@ -59,4 +59,5 @@ from .vertical_spins import (  # noqa: F401
 __all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "vertical_spin_energy_criterion",
            "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
            "vertical_spin_jacobian", "vertical_spin_stable", "tumbling_rates", "tumbling_phi_dot", "tumbling_state",
-           "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin", "tumbling_integrals"]
+           "precession_jacobian", "precession_eigenvalues", "precession_is_stable", "perturbed_vertical_spin", "tumbling_integrals",
+           "pole_abbreviations"]

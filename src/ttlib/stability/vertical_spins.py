@@ -23,7 +23,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["vertical_spin_characteristic", "vertical_spin_threshold_symbolic", "vertical_spin_energy_criterion",
            "vertical_spin_threshold", "vertical_spin_coefficients", "vertical_spin_eigenvalues",
-           "vertical_spin_jacobian", "vertical_spin_stable", "perturbed_vertical_spin"]
+           "vertical_spin_jacobian", "vertical_spin_stable", "perturbed_vertical_spin", "pole_abbreviations"]
 
 
 # ----------------------------------------------------------------------------- symbolic
@@ -219,9 +219,46 @@ def vertical_spin_energy_criterion(pole: int) -> dict:
 
 
 # ----------------------------------------------------------------------------- numeric, vertical spins
+def pole_abbreviations(m: float | NDArray | sp.Expr, R: float | NDArray | sp.Expr, alpha: float | NDArray | sp.Expr,
+                       I1: float | NDArray | sp.Expr, I3: float | NDArray | sp.Expr, pole: int) -> tuple:
+    r"""The abbreviations K and J of the linearised vertical spin at the pole :math:`\hat 3 = \sigma\hat z`.
+
+    :math:`K = I_1 + mR^2(\alpha - \sigma)^2` [kg m²], the moment of inertia
+    about a horizontal axis through the contact point, and
+    :math:`J = I_3 + mR^2(1 - \sigma\alpha)` [kg m²].  Plain arithmetic, so
+    the arguments may be floats, arrays or sympy expressions.
+
+    Parameters
+    ----------
+    m, R, alpha, I1, I3 : float, array_like or sympy expression
+        Mass [kg], radius [m], the offset ratio α [-] and the moments [kg m²].
+    pole : {+1, -1}
+        σ: +1 for θ = 0, −1 for θ = π.
+
+    Returns
+    -------
+    K, J
+        Of the type of the arguments.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is not +1 or −1.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> m, R, a, I1, I3 = sp.symbols("m R alpha I_1 I_3", positive=True)
+    >>> pole_abbreviations(m, R, a, I1, I3, -1)
+    (I_1 + R**2*m*(alpha + 1)**2, I_3 + R**2*m*(alpha + 1))
+    """
+    pole = check_pole(pole)
+    mR2 = m * R**2
+    return I1 + mR2 * (alpha - pole) ** 2, I3 + mR2 * (1 - pole * alpha)
+
+
 def _KJ(top: "TippeTop", pole: int) -> tuple[float, float]:
-    mR2 = top.m * top.R**2
-    return top.I1 + mR2 * (top.alpha - pole) ** 2, top.I3 + mR2 * (1.0 - pole * top.alpha)
+    return pole_abbreviations(top.m, top.R, top.alpha, top.I1, top.I3, pole)
 
 
 def vertical_spin_coefficients(top: "TippeTop", omega3, pole: int):
