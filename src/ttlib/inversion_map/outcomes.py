@@ -1,0 +1,88 @@
+"""The outcomes of a batch of sliding runs: their codes and the record of each run."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes"]
+
+#: the outcomes of a run, by their code (``SlidingOutcomes.outcome``)
+OUTCOMES = ("inverted", "lift-off", "not inverted", "singular")
+#: a run counts as inverted once θ exceeds this [rad]
+INVERTED_THETA = np.pi - 0.1
+
+
+@dataclass(frozen=True)
+class SlidingOutcomes:
+    r"""The outcomes of a batch of sliding runs, one entry per run.
+
+    All arrays have the broadcast shape S of the ``omega3`` and ``mu`` given
+    to :func:`sliding_outcomes`.
+
+    Attributes
+    ----------
+    omega3 : ndarray, shape S
+        Initial spin [rad/s].
+    mu : ndarray, shape S
+        Friction coefficient ([s/m] viscous, [-] Coulomb).
+    alpha : ndarray, shape S
+        The top's α of each run [-].
+    gamma : ndarray, shape S
+        The top's γ = I₁/I₃ of each run [-].
+    outcome : ndarray, shape S
+        Index into :data:`OUTCOMES` (``int8``).
+    t_half : ndarray, shape S
+        First time at which θ = π/2 [s]; ``nan`` if not reached.
+    t_inverted : ndarray, shape S
+        First time at which θ = π − 0.1 [s]; ``nan`` if not reached.
+    t_stop : ndarray, shape S
+        Time at which the run ended [s]: ``t_inverted``, the lift-off or
+        singularity (linear interpolation of :math:`g_n`, resp. of the factor,
+        over the last step), or ``t_end``.
+    min_normal_force : ndarray, shape S
+        Smallest normal force over the step ends up to ``t_stop`` [N]; 0 for
+        a lift-off.
+    theta_max : ndarray, shape S
+        Largest θ over the step ends [rad].
+    n_steps : ndarray of int, shape S
+        Accepted steps.
+    friction : str
+    eps : float
+        Smoothing speed of the Coulomb law [m/s].
+    theta0 : float
+        Initial inclination [rad].
+    t_end : float
+        The time window [s].
+
+    See Also
+    --------
+    sliding_outcomes : Makes it.
+    """
+
+    omega3: NDArray
+    mu: NDArray
+    alpha: NDArray
+    gamma: NDArray
+    outcome: NDArray
+    t_half: NDArray
+    t_inverted: NDArray
+    t_stop: NDArray
+    min_normal_force: NDArray
+    theta_max: NDArray
+    n_steps: NDArray
+    friction: str
+    eps: float
+    theta0: float
+    t_end: float
+
+    def label(self) -> NDArray:
+        """The outcome of each run by its name.
+
+        Returns
+        -------
+        ndarray of str, shape S
+            Entries of :data:`OUTCOMES`.
+        """
+        return np.asarray(OUTCOMES)[self.outcome]
