@@ -108,8 +108,8 @@ def inversion_map(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction: s
         Initial spins [rad/s].
     mu : array_like, shape (Q,)
         Friction coefficients ([s/m] viscous, [-] Coulomb).
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law; default ``"viscous"``.
+    friction : str, optional
+        The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     **kwargs
         Passed to :func:`sliding_outcomes` (``eps``, ``patch_radius``, ``theta0``,
         ``t_end``, ``rtol``, ``atol``, ``first_step``, ``max_steps``).
@@ -158,8 +158,8 @@ def tops_outcomes(tops: Sequence[TippeTop] | TippeTop, omega3: ArrayLike, mu: Ar
         Initial spins [rad/s], finite.
     mu : array_like
         Friction coefficients, ≥ 0 and finite ([s/m] viscous, [-] Coulomb).
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law; default ``"viscous"``.
+    friction : str, optional
+        The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     **kwargs
         Passed on as in :func:`sliding_outcomes` (``eps``, ``theta0``,
         ``t_end``, ``rtol``, ``atol``, ``first_step``, ``max_steps``).
@@ -241,8 +241,8 @@ def band_map(top: TippeTop, alpha: ArrayLike, gamma: ArrayLike, omega3: float, m
         Initial spin [rad/s].
     mu : float
         Friction coefficient ([s/m] viscous, [-] Coulomb).
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law; default ``"viscous"``.
+    friction : str, optional
+        The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     **kwargs
         Passed on as in :func:`sliding_outcomes`.
 
@@ -306,8 +306,8 @@ def outcomes_record(top: TippeTop, omega3: ArrayLike, mu: ArrayLike, friction: s
         The top's parameters.
     omega3, mu : array_like
         As in :func:`sliding_outcomes`.
-    friction : {"viscous", "coulomb", "coulomb-contensou"}, optional
-        The friction law; default ``"viscous"``.
+    friction : str, optional
+        The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     **kwargs
         Passed to :func:`sliding_outcomes`.
 
