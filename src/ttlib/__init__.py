@@ -24,7 +24,7 @@ friction    normal force and the friction cone along rolling motions
 stability   stationary rolling motions and their stability (a package)
 asymptotics the sliding top's gliding-free states, thresholds and stability (a package)
 inversion   the inverting top, its instantaneous integrals and the nutation comparison
-inversion_map  outcome maps of the sliding top: many runs at once (vectorised Dormand-Prince)
+inversion_map  outcome maps of the sliding top: many runs at once (vectorised Dormand-Prince; a package)
 symbolic    sympy derivations used by the book and the tests
 kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
