@@ -80,7 +80,7 @@ install_requirements() {
     if [[ "${TTLIB_INSTALLER:-uv}" == uv && -n "$uv_pin" ]]; then
         log "installing $uv_pin, then requirements.txt with it"
         if "$VENV/bin/python" -m pip install --quiet --no-input "$uv_pin" &&
-           "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" -r requirements.txt &&
+           "$VENV/bin/uv" pip install --quiet --compile-bytecode --python "$VENV/bin/python" -r requirements.txt &&
            "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" --no-deps -e .; then
             return 0
         fi
