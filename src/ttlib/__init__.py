@@ -25,6 +25,7 @@ stability   stationary rolling motions and their stability (a package)
 asymptotics the sliding top's gliding-free states, thresholds and stability (a package)
 inversion   the inverting top, its instantaneous integrals and the nutation comparison
 inversion_map  outcome maps of the sliding top: many runs at once (vectorised Dormand-Prince; a package)
+cohen       Cohen's (1977) top, initial state and friction law, with readings of his figures
 symbolic    sympy derivations used by the book and the tests
 kane        an independent derivation by Kane's method (sympy.physics.mechanics)
 derivation_cache  the on-disk cache of the slow derivations
