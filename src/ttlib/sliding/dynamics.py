@@ -17,6 +17,11 @@ from .friction_laws import COULOMB_SMOOTHING, PATCH_RADIUS, contensou_factors
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
+#: the integration stops when the contact condition's factor falls below this [-]
+#: (without friction the factor is 1 + m (a x z).I^-1(a x z) >= 1)
+SINGULAR_MARGIN = 1e-3
+
+
 def sliding_rhs(top: "TippeTop", t: float, x: ArrayLike, mu: float, friction: str = "viscous",
                 eps: float = COULOMB_SMOOTHING, patch_radius: float = PATCH_RADIUS) -> NDArray:
     r"""Right-hand side of the rolling-and-sliding equations.

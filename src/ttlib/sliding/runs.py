@@ -17,15 +17,12 @@ from ..kinematics import as_initial_state, euler_to_vector, orientation_state
 from ..simulation import ATOL, MAX_STEPS, RTOL, Trajectory, check_steps, check_times, sample_path, solve
 from ..validation import check_mu
 from ._vector_form import _Z, _dynamics
-from .dynamics import sliding_kernel
+from .dynamics import SINGULAR_MARGIN, sliding_kernel
 from .friction_laws import COULOMB_SMOOTHING, PATCH_RADIUS, check_friction_law, check_patch_radius
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
-#: the integration stops when the contact condition's factor falls below this [-]
-#: (without friction the factor is 1 + m (a x z).I^-1(a x z) >= 1)
-SINGULAR_MARGIN = 1e-3
 
 
 @dataclass(frozen=True)
