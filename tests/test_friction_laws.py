@@ -168,10 +168,12 @@ def test_bad_friction_law_rejected(friction):
         sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, friction)
 
 
-@pytest.mark.parametrize("eps", [0.0, -1e-3])
-def test_non_positive_eps_rejected(eps):
-    with pytest.raises(ValueError, match=r"^eps must be a positive smoothing speed \[m/s\], got "):
-        sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, "coulomb", eps=eps)
+@pytest.mark.parametrize("law, eps", [("coulomb", -1e-3), ("viscous", 0.0), ("coulomb-contensou", 0.0)])
+def test_non_positive_eps_rejected(law, eps):
+    """eps = 0 is the unregularised Coulomb law (tests/test_stick_slip.py); refused for the other laws."""
+    with pytest.raises(ValueError, match=f"^eps must be a positive smoothing speed \\[m/s\\] for '{law}' "
+                                         r"\(0 only for 'coulomb'\), got "):
+        sliding.simulate_sliding(DEFAULT_TOP, [0.3, 0, 0, 0, 0, 10.0], [0, 1], 0.1, law, eps=eps)
 
 
 @pytest.mark.parametrize("eps, message", [(np.nan, "eps must be finite"), (np.inf, "eps must be finite"),

@@ -96,6 +96,8 @@ def test_inversion_map_shape_and_order():
 @pytest.mark.parametrize("kwargs, message", [
     ({"friction": "dry"}, r"^friction must be one of"),
     ({"eps": 0.0}, r"^eps must be a positive smoothing speed"),
+    ({"friction": "coulomb", "eps": 0.0}, r"^eps must be positive for the batch integrator: Coulomb's law "
+                                          r"without smoothing \(eps = 0\) switches between stick and slip"),
     ({"theta0": 0.0}, r"^theta0 must"),
     ({"t_end": 0.0}, r"^t_end must be positive"),
     ({"t_end": np.inf}, r"^t_end must be finite"),

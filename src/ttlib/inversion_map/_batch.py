@@ -112,6 +112,9 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
               max_steps: int) -> SlidingOutcomes:
     """The batch integration of the module docstring (arguments validated here, the arrays flat)."""
     friction, eps = check_friction_law(friction, eps)
+    if eps == 0.0:
+        raise ValueError("eps must be positive for the batch integrator: Coulomb's law without smoothing "
+                         "(eps = 0) switches between stick and slip, which simulate_sliding does run by run")
     patch_radius = check_patch_radius(patch_radius)
     theta0 = check_angle("theta0", theta0)
     t_end = check_real("t_end", t_end)

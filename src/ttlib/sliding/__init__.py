@@ -19,6 +19,9 @@ the (horizontal) sliding velocity, with one of three friction laws
     Coulomb's law, smoothed).  The right-hand side stays Lipschitz, and as
     ε → 0 the motion converges to that of the discontinuous law
     (tested against halved ε).  :math:`|F_f| \le \mu g_n` always.
+    With ``eps=0`` the law is not smoothed: the top then switches between
+    sliding and rolling without sliding (stick), each switch an event of
+    the integration (:mod:`ttlib.sliding.stick_slip`).
 
 ``"coulomb-contensou"`` (Coulomb friction on a small contact patch)
     Coulomb's law on every element of a circular patch of radius
@@ -85,6 +88,8 @@ The package, one subject per module:
 * :mod:`ttlib.sliding.dynamics` — the equations of motion: :func:`sliding_rhs` and its fast scalar
   (and vectorised) version :func:`sliding_kernel`, with the vector form at one state that they and
   :func:`simulate_sliding` share (in the package's private ``_vector_form``);
+* :mod:`ttlib.sliding.stick_slip` — Coulomb's law without smoothing: the rolling equations of the
+  stick phase with the force rolling needs, the friction cone, and the run integrated phase by phase;
 * :mod:`ttlib.sliding.runs` — :class:`SlidingTrajectory` and :func:`simulate_sliding`.
 """
 from .dynamics import sliding_kernel, sliding_rhs  # noqa: F401 - the public API of ttlib.sliding

@@ -28,8 +28,10 @@ def check_friction_law(friction: object, eps: object) -> tuple[str, float]:
     friction : str
         One of :data:`FRICTION_LAWS`.
     eps : float
-        Smoothing speed ε [m/s] of the Coulomb law, finite and positive
-        (checked for every law, used by ``"coulomb"`` only).
+        Smoothing speed ε [m/s] of the Coulomb laws, finite and positive
+        (checked for every law); ``0`` is allowed for ``"coulomb"``: the
+        unregularised law, integrated with the switch between stick and slip
+        of :mod:`ttlib.sliding.stick_slip`.
 
     Returns
     -------
@@ -40,7 +42,7 @@ def check_friction_law(friction: object, eps: object) -> tuple[str, float]:
     ------
     ValueError
         If ``friction`` is not one of :data:`FRICTION_LAWS`, or ``eps`` is
-        not a finite positive real number.
+        not a finite positive real number (or 0 for ``"coulomb"``).
 
     Examples
     --------
@@ -51,15 +53,18 @@ def check_friction_law(friction: object, eps: object) -> tuple[str, float]:
     ...
     ValueError: friction must be one of ('viscous', 'coulomb', 'coulomb-contensou'), got 'dry'
     >>> check_friction_law("coulomb", 0.0)
+    ('coulomb', 0.0)
+    >>> check_friction_law("coulomb-contensou", 0.0)
     Traceback (most recent call last):
     ...
-    ValueError: eps must be a positive smoothing speed [m/s], got 0.0
+    ValueError: eps must be a positive smoothing speed [m/s] for 'coulomb-contensou' (0 only for 'coulomb'), got 0.0
     """
     if not isinstance(friction, str) or friction not in FRICTION_LAWS:
         raise ValueError(f"friction must be one of {FRICTION_LAWS}, got {friction!r}")
     eps = check_real("eps", eps)
-    if not eps > 0.0:
-        raise ValueError(f"eps must be a positive smoothing speed [m/s], got {eps!r}")
+    if not (eps > 0.0 or (eps == 0.0 and friction == "coulomb")):
+        raise ValueError(f"eps must be a positive smoothing speed [m/s] for {friction!r} "
+                         f"(0 only for 'coulomb'), got {eps!r}")
     return friction, eps
 
 

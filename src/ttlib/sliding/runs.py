@@ -19,6 +19,7 @@ from ..validation import check_mu
 from ._vector_form import _Z, _dynamics
 from .dynamics import SINGULAR_MARGIN, sliding_kernel
 from .friction_laws import COULOMB_SMOOTHING, PATCH_RADIUS, check_friction_law, check_patch_radius
+from .stick_slip import SLIP_FLOOR, run_stick_slip, slip_speed, stick_kernel
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
@@ -59,6 +60,15 @@ class SlidingTrajectory(Trajectory):
         Time at which the contact condition became singular (its factor fell
         to ``SINGULAR_MARGIN``; the friction law then leaves the normal force
         undetermined, Painlevé's paradox); the integration stops there.
+    sticking : ndarray of bool, shape (N,)
+        True where the top rolls without sliding: the stick phases of the
+        unregularised Coulomb law (``friction="coulomb"``, ``eps=0``,
+        :mod:`ttlib.sliding.stick_slip`); all False for the other laws, whose
+        sliding never stops exactly.  While it sticks, ``force`` is the force
+        rolling needs and ``contact_factor`` the frictionless factor.
+    switch_times : tuple of float
+        The times [s] of the switches between stick and slip (unregularised
+        Coulomb law only; empty otherwise).
 
     See Also
     --------
@@ -84,6 +94,8 @@ class SlidingTrajectory(Trajectory):
     drilling_torque: NDArray = None  # type: ignore[assignment]
     contact_lost_at: float | None = None
     singular_at: float | None = None
+    sticking: NDArray = None  # type: ignore[assignment]
+    switch_times: tuple = ()
 
     @property
     def contact_velocity(self) -> NDArray:  # noqa: D401 - same meaning as the base class
@@ -125,6 +137,10 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     eps : float, optional
         Smoothing speed ε [m/s] of the Coulomb laws, ``eps > 0``; default
         :data:`COULOMB_SMOOTHING` (1e-3 m/s).  Unused by the viscous law.
+        ``eps=0`` with ``"coulomb"``: Coulomb's law without smoothing, the
+        run integrated phase by phase between stick and slip
+        (:mod:`ttlib.sliding.stick_slip`; ``sticking`` and ``switch_times``
+        of the result record the phases).
     patch_radius : float, optional
         Radius :math:`a_c` [m] of the contact patch of the Coulomb–Contensou
         law, ``>= 0``; default :data:`PATCH_RADIUS` (0.5 mm).  Used by
@@ -147,7 +163,7 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     ValueError
         If ``mu`` is not a finite non-negative real number; if ``friction``
         is not one of :data:`FRICTION_LAWS` or ``eps`` not a finite positive
-        number, or ``patch_radius`` not a finite number >= 0; if ``y0`` is not
+        number (or 0 for ``"coulomb"``), or ``patch_radius`` not a finite number >= 0; if ``y0`` is not
         a finite state of shape (6,); if ``t_eval`` is not a finite strictly
         increasing 1-D array of at least 2 times; if ``v0`` is not finite of
         shape (2,); if the initial contact factor is not above
@@ -181,6 +197,14 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3, "coulomb")
     >>> bool(np.all(np.hypot(*traj.tangential_force.T) <= 0.3 * traj.normal_force))
     True
+
+    Without smoothing the same top, started with its centre of mass at rest, slides for 0.025 s and
+    then rolls:
+
+    >>> traj = simulate_sliding(top, [0.1, 0, 0, 0, 0, 100.0], np.linspace(0, 0.5, 11), 0.3, "coulomb",
+    ...                         eps=0.0, v0=[0.0, 0.0])
+    >>> [round(t, 4) for t in traj.switch_times], bool(traj.sticking[1:].all())
+    ([0.0254], True)
     """
     mu = check_mu(mu)
     friction, eps = check_friction_law(friction, eps)
@@ -198,7 +222,11 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
             raise ValueError(f"v0 must be a finite horizontal velocity of shape (2,), got {v0!r}")
     state0 = np.concatenate([orientation_state(y0), [0.0, 0.0], v0])
     kernel = sliding_kernel(top, mu, friction, eps, patch_radius)
-    _, gn0, c0 = kernel(state0)
+    if friction == "coulomb" and eps == 0.0 and slip_speed(top, state0) <= SLIP_FLOOR:
+        # it starts rolling: the rolling force's normal part, and the frictionless factor
+        gn0, c0 = stick_kernel(top)(state0)[1][2], sliding_kernel(top, 0.0)(state0)[2]
+    else:
+        _, gn0, c0 = kernel(state0)
     if not c0 > SINGULAR_MARGIN:
         raise ValueError(f"the friction is too strong for this state: the contact condition's factor "
                          f"1 + m R alpha (p x e3)_z = {c0:.6g} is not positive, so the normal force is "
@@ -217,23 +245,41 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
     singular.terminal = True
     singular.direction = -1
 
-    sol, t_out, fine = solve(lambda _t, x: kernel(x)[0], state0, t, rtol, atol,
-                             max_step, events=[lift_off, singular])
-    lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
-    sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
-    x, angles = sample_path(sol, t_out, fine)
-    rows = [_dynamics(top, x[:, i], mu, friction, eps, patch_radius) for i in range(x.shape[1])]
+    if friction == "coulomb" and eps == 0.0:
+        path = run_stick_slip(top, state0, t, mu, rtol, atol, max_step)
+        t_out, x, angles, sticking = path.t, path.x, path.angles, path.sticking
+        lost, sing, message, nfev = path.contact_lost_at, path.singular_at, path.message, path.nfev
+        switches = path.switch_times
+    else:
+        sol, t_out, fine = solve(lambda _t, x: kernel(x)[0], state0, t, rtol, atol,
+                                 max_step, events=[lift_off, singular])
+        lost = float(sol.t_events[0][0]) if sol.t_events[0].size else None
+        sing = float(sol.t_events[1][0]) if sol.t_events[1].size else None
+        x, angles = sample_path(sol, t_out, fine)
+        sticking = np.zeros(t_out.size, dtype=bool)
+        message, nfev, switches = sol.message, int(sol.nfev), ()
+    rows = [_dynamics(top, x[:, i], mu, friction, eps, patch_radius) if not sticking[i] else None
+            for i in range(x.shape[1])]
+    stick = stick_kernel(top)
+    frictionless = sliding_kernel(top, 0.0)
+    for i in np.flatnonzero(sticking):
+        # rolling: the force is the one rolling needs; v_A = 0 (to the integration's accuracy)
+        xi = x[:, i]
+        v_i = np.array([xi[11], xi[12], -top.R * top.alpha * np.cross(xi[:3], xi[3:6])[2]])
+        vA_i = v_i + np.cross(xi[:3], top.R * (top.alpha * xi[3:6] - _Z))
+        rows[i] = (None, None, None, v_i, vA_i, np.array(stick(xi)[1]), None, 0.0)
     v = np.array([r[3] for r in rows])
     vA = np.array([r[4] for r in rows])
     F = np.array([r[5] for r in rows])
     torque = np.array([r[7] for r in rows], dtype=float)
+    factor = np.array([(frictionless if sticking[i] else kernel)(x[:, i])[2] for i in range(x.shape[1])])
     e3 = x[3:6]
     D, lam, E = vector_integrals(top, x[:6], com_velocity=v.T)
     com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
     return SlidingTrajectory(
         t=t_out, **angles,
         omega=x[:3].T.copy(), e3=e3.T.copy(), com=com.T.copy(), com_velocity=v,
-        D=D, lam=lam, E=E, force=F, solver_message=sol.message, nfev=int(sol.nfev),
-        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=np.array([kernel(x[:, i])[2] for i in range(x.shape[1])]),
+        D=D, lam=lam, E=E, force=F, solver_message=message, nfev=nfev,
+        _R=top.R, _alpha=top.alpha, _I3=top.I3, sliding_velocity=vA, contact_factor=factor,
         mu=mu, friction=friction, eps=eps, patch_radius=patch_radius, drilling_torque=torque,
-        contact_lost_at=lost, singular_at=sing)
+        contact_lost_at=lost, singular_at=sing, sticking=sticking, switch_times=switches)
