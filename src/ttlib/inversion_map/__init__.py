@@ -50,12 +50,19 @@ The package, one subject per module:
   record of each run;
 * :mod:`ttlib.inversion_map.maps` — :func:`sliding_outcomes`, :func:`inversion_map`,
   :func:`tops_outcomes`, :func:`band_map` and :func:`outcomes_record`, over the vectorised
-  integration of the package's private ``_batch``.
+  integration of the package's private ``_batch``;
+* :mod:`ttlib.inversion_map.spin_boundaries` — what a map over (ω3, μ) says along the spin:
+  :func:`lift_off_boundary` (the bracket of spins the lift-off boundary lies in),
+  :func:`lowest_spin`, :func:`spins_with`, :func:`count_between` and :func:`runs_below_lift_off`.
 """
 from .maps import (  # noqa: F401 - the public API of ttlib.inversion_map
     RECORD_FIELDS, band_map, inversion_map, outcomes_record, sliding_outcomes, tops_outcomes,
 )
-from .outcomes import INVERTED_THETA, OUTCOMES, SlidingOutcomes  # noqa: F401
+from .outcomes import INVERTED_THETA, OUTCOMES, RUN_FIELDS, SlidingOutcomes  # noqa: F401
+from .spin_boundaries import (  # noqa: F401
+    LiftOffBracket, count_between, lift_off_boundary, lowest_spin, runs_below_lift_off, spins_with,
+)
 
 __all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes", "sliding_outcomes", "inversion_map",
-           "tops_outcomes", "band_map", "outcomes_record"]
+           "tops_outcomes", "band_map", "outcomes_record", "RUN_FIELDS", "LiftOffBracket", "lift_off_boundary",
+           "lowest_spin", "spins_with", "count_between", "runs_below_lift_off"]

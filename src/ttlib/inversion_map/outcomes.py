@@ -1,17 +1,21 @@
 """The outcomes of a batch of sliding runs: their codes and the record of each run."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["OUTCOMES", "INVERTED_THETA", "SlidingOutcomes"]
+__all__ = ["OUTCOMES", "INVERTED_THETA", "RUN_FIELDS", "SlidingOutcomes"]
 
 #: the outcomes of a run, by their code (``SlidingOutcomes.outcome``)
 OUTCOMES = ("inverted", "lift-off", "not inverted", "singular")
 #: a run counts as inverted once θ exceeds this [rad]
 INVERTED_THETA = np.pi - 0.1
+#: the attributes of SlidingOutcomes that hold one entry per run
+RUN_FIELDS = ("omega3", "mu", "alpha", "gamma", "outcome", "t_half", "t_inverted", "t_stop",
+              "min_normal_force", "theta_max", "n_steps")
 
 
 @dataclass(frozen=True)
@@ -86,3 +90,54 @@ class SlidingOutcomes:
             Entries of :data:`OUTCOMES`.
         """
         return np.asarray(OUTCOMES)[self.outcome]
+
+    def __getitem__(self, index: Any) -> "SlidingOutcomes":
+        """The runs ``index`` selects (numpy indexing of every per-run array).
+
+        Parameters
+        ----------
+        index : int, slice, array or tuple of them
+            Applied to each array of :data:`RUN_FIELDS`; the scalar settings
+            (``friction``, ``eps``, ``theta0``, ``t_end``) are kept.
+
+        Returns
+        -------
+        SlidingOutcomes
+            The selected runs, of the shape numpy's indexing gives.
+
+        Examples
+        --------
+        >>> from ttlib.inversion_map import inversion_map
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> grid = inversion_map(top, [30.0, 100.0], [0.3, 1.0], t_end=1.0)
+        >>> grid[:, 1].mu.tolist(), grid[1].omega3.tolist()
+        ([1.0, 1.0], [100.0, 100.0])
+        """
+        return replace(self, **{name: np.asarray(getattr(self, name))[index] for name in RUN_FIELDS})
+
+    def reshape(self, *shape: int) -> "SlidingOutcomes":
+        """The same runs with every per-run array reshaped (numpy's C order).
+
+        Parameters
+        ----------
+        *shape : int
+            The new shape, as in :meth:`numpy.ndarray.reshape`.
+
+        Returns
+        -------
+        SlidingOutcomes
+
+        Raises
+        ------
+        ValueError
+            If the runs do not fill ``shape`` (numpy's message).
+
+        Examples
+        --------
+        >>> from ttlib.inversion_map import sliding_outcomes
+        >>> from ttlib.top import DEFAULT_TOP as top
+        >>> flat = sliding_outcomes(top, [30.0, 30.0, 100.0, 100.0], [0.3, 1.0, 0.3, 1.0], t_end=1.0)
+        >>> flat.reshape(2, 2).omega3.tolist()
+        [[30.0, 30.0], [100.0, 100.0]]
+        """
+        return replace(self, **{name: np.asarray(getattr(self, name)).reshape(*shape) for name in RUN_FIELDS})
