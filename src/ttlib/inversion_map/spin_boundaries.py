@@ -71,9 +71,13 @@ class LiftOffBracket:
         return np.isfinite(self.contact) & np.isfinite(self.lift_off)
 
     def midpoint(self) -> NDArray:
-        r"""The boundary drawn halfway, :math:`(\omega^c_j + \omega^\ell_j)/2` [rad/s], shape (Q,).
+        r"""The boundary drawn halfway, :math:`(\omega^c_j + \omega^\ell_j)/2`.
 
-        ``nan`` where the column is not :attr:`bracketed`.
+        Returns
+        -------
+        ndarray, shape (Q,)
+            The midpoint of the bracket [rad/s]; ``nan`` where the column is not
+            :attr:`bracketed`.
 
         Examples
         --------
