@@ -319,12 +319,14 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
                      duration_ms: int = 80) -> "go.Figure":
     r"""The sliding top in 3-D, θ(t) and its rolling state on the atlas, animated.
 
-    Left: the sphere (:func:`sphere_wireframe`), its centre of mass (red),
-    the symmetry axis with the end :math:`+\hat 3` marked, the contact point
-    and its track over the last ``track_s`` seconds on the table, all in
-    units of R, relative to the horizontal position of the sphere's centre
-    (the camera follows the top).  Right, top: θ(t) with a marker at the
-    frame's time.  Right, bottom: the rolling state's (D, E) of
+    Top, over the whole width (the larger part of the figure, so that the
+    body reads at page width): the sphere (:func:`sphere_wireframe`), its
+    centre of mass (red), the symmetry axis with the end :math:`+\hat 3`
+    marked, the contact point and its track over the last ``track_s`` seconds
+    on the table, all in units of R, relative to the horizontal position of
+    the sphere's centre (the camera follows the top), in a box of ±1.5 R.
+    Bottom left: θ(t) with a marker at the frame's time.  Bottom right: the
+    rolling state's (D, E) of
     :func:`ttlib.inversion.rolling_integrals` over the minimal surface
     :math:`E_{\min}(D, \lambda_0)` (λ is conserved), with a marker.
 
@@ -387,11 +389,11 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     R = top.R
     lam0 = float(traj.lam[0])
     mgR = top.mgR
-    box = 2.2
+    box = 1.5                              # half-width of the drawn table [R]; the body reaches R from O
 
-    fig = make_subplots(rows=2, cols=2, column_widths=[0.55, 0.45], horizontal_spacing=0.1,
-                        vertical_spacing=0.2,
-                        specs=[[{"type": "scene", "rowspan": 2}, {"type": "xy"}], [None, {"type": "xy"}]],
+    fig = make_subplots(rows=2, cols=2, row_heights=[0.64, 0.36], horizontal_spacing=0.12,
+                        vertical_spacing=0.1,
+                        specs=[[{"type": "scene", "colspan": 2}, None], [{"type": "xy"}, {"type": "xy"}]],
                         subplot_titles=("", "inclination", "the rolling state on the atlas"))
 
     def body_traces(k: int) -> list[dict]:
@@ -423,7 +425,7 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     fine = frame_indices(n, min(n, 600))
     fig.add_trace(go.Scatter(x=rounded(t[fine]).tolist(), y=rounded(traj.theta[fine]).tolist(), mode="lines",
                              line=dict(color="#4c72b0", width=1.5), showlegend=False,
-                             name="θ(t)"), row=1, col=2)
+                             name="θ(t)"), row=2, col=1)
     fig.add_trace(go.Scatter(x=rounded(np.asarray(E_min[0]) / lam0).tolist(),
                              y=rounded(np.asarray(E_min[1]) / mgR).tolist(), mode="lines",
                              line=dict(color="black", width=1.5), showlegend=False,
@@ -434,7 +436,7 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     marker = dict(mode="markers", marker=dict(color="#c44e52", size=9), showlegend=False)
     k0 = int(idx[0])
     fig.add_trace(go.Scatter(x=[rounded(t[k0])], y=[rounded(traj.theta[k0])], **marker, name="now"),
-                  row=1, col=2)
+                  row=2, col=1)
     fig.add_trace(go.Scatter(x=[rounded(D[k0] / lam0)], y=[rounded(E[k0] / mgR)], **marker, name="now"),
                   row=2, col=2)
     n_body = 1 + len(styles)
@@ -451,14 +453,14 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     fig.frames = frames
     ax3 = dict(range=[-box, box], dtick=1.0, showbackground=False, title="")
     fig.update_layout(
-        width=730, height=560, margin=dict(l=10, r=10, t=60, b=90),
+        width=730, height=860, margin=dict(l=10, r=10, t=40, b=90),
         scene=dict(xaxis={**ax3, "title": "x/R"}, yaxis={**ax3, "title": "y/R"},
                    zaxis=dict(range=[-0.05, 2.2], showbackground=False, title=""),
-                   aspectmode="manual", aspectratio=dict(x=1, y=1, z=2.25 / 4.4),
+                   aspectmode="manual", aspectratio=dict(x=1, y=1, z=2.25 / (2 * box)),
                    camera=dict(eye=dict(x=1.3, y=-1.3, z=0.6), projection=dict(type="orthographic"))),
         **play_controls(names, duration_ms))
-    fig.update_xaxes(title_text="t [s]", row=1, col=2)
-    fig.update_yaxes(title_text="θ [rad]", row=1, col=2)
+    fig.update_xaxes(title_text="t [s]", row=2, col=1)
+    fig.update_yaxes(title_text="θ [rad]", row=2, col=1)
     fig.update_xaxes(title_text="D / λ₀", row=2, col=2)
     fig.update_yaxes(title_text="E / mgR", row=2, col=2)
     return fig
