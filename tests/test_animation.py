@@ -142,3 +142,17 @@ def test_gallery_figure_one_letter_at_a_time():
     assert np.allclose([last.x[1], last.y[1], last.z[1]], rs["d"].trajectory.e3[-1], atol=6e-4)
     with pytest.raises(ValueError, match=r"^realisations must hold at least one letter"):
         animation.gallery_figure({})
+
+
+def test_inversion_figure_body_panel_over_the_width(inversion_fig):
+    """The 3-D body takes the whole width and most of the height, above the two plots; its scene has one
+    scale on all three axes (a length of R is as long across as up), and the table reaches past the sphere."""
+    _, fig = inversion_fig
+    scene = fig.layout.scene
+    assert scene.domain.x[0] <= 0.01 and scene.domain.x[1] >= 0.99
+    assert scene.domain.y[1] - scene.domain.y[0] > 0.5
+    assert max(fig.layout.yaxis.domain[1], fig.layout.yaxis2.domain[1]) < scene.domain.y[0]
+    spans = [np.diff(axis.range)[0] for axis in (scene.xaxis, scene.yaxis, scene.zaxis)]
+    ratios = [scene.aspectratio.x, scene.aspectratio.y, scene.aspectratio.z]
+    np.testing.assert_allclose(np.divide(ratios, spans), ratios[0] / spans[0], rtol=1e-12)
+    assert scene.xaxis.range[1] > 1.0 and scene.zaxis.range[1] >= 2.0

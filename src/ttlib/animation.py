@@ -390,9 +390,10 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
     lam0 = float(traj.lam[0])
     mgR = top.mgR
     box = 1.5                              # half-width of the drawn table [R]; the body reaches R from O
+    zoom = 1.7                             # the scene's scale (plotly's aspectratio of the x axis)
 
-    fig = make_subplots(rows=2, cols=2, row_heights=[0.64, 0.36], horizontal_spacing=0.12,
-                        vertical_spacing=0.1,
+    fig = make_subplots(rows=2, cols=2, row_heights=[0.66, 0.34], horizontal_spacing=0.12,
+                        vertical_spacing=0.08,
                         specs=[[{"type": "scene", "colspan": 2}, None], [{"type": "xy"}, {"type": "xy"}]],
                         subplot_titles=("", "inclination", "the rolling state on the atlas"))
 
@@ -452,13 +453,17 @@ def inversion_figure(top: "TippeTop", traj: "SlidingTrajectory", D: ArrayLike, E
         frames.append(go.Frame(name=name, data=data, traces=body_ids + marker_ids))
     fig.frames = frames
     ax3 = dict(range=[-box, box], dtick=1.0, showbackground=False, title="")
+    controls = play_controls(names, duration_ms)
+    controls["updatemenus"][0]["pad"] = {"t": 75, "r": 10}     # below the x-axis titles of the plots
+    controls["sliders"][0].update(pad={"t": 65}, x=0.2, len=0.8)   # its label clear of the buttons
     fig.update_layout(
-        width=730, height=860, margin=dict(l=10, r=10, t=40, b=90),
+        width=730, height=860, margin=dict(l=10, r=10, t=30, b=130),
         scene=dict(xaxis={**ax3, "title": "x/R"}, yaxis={**ax3, "title": "y/R"},
                    zaxis=dict(range=[-0.05, 2.2], showbackground=False, title=""),
-                   aspectmode="manual", aspectratio=dict(x=1, y=1, z=2.25 / (2 * box)),
+                   aspectmode="manual",      # scaled up: in an orthographic scene the aspect ratio is the zoom
+                   aspectratio=dict(x=zoom, y=zoom, z=zoom * 2.25 / (2 * box)),
                    camera=dict(eye=dict(x=1.3, y=-1.3, z=0.6), projection=dict(type="orthographic"))),
-        **play_controls(names, duration_ms))
+        **controls)
     fig.update_xaxes(title_text="t [s]", row=2, col=1)
     fig.update_yaxes(title_text="θ [rad]", row=2, col=1)
     fig.update_xaxes(title_text="D / λ₀", row=2, col=2)
