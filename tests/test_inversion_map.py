@@ -84,6 +84,28 @@ def test_batch_matches_solve_ivp_for_any_top(data):
         assert abs(out.min_normal_force[i] - traj.normal_force[traj.t <= end].min()) < 0.01 * top.m * top.g
 
 
+def test_batch_of_the_unsmoothed_coulomb_law_matches_simulate_sliding():
+    """Coulomb's law without smoothing (eps = 0): runs that stick for ever (mu above the need of their
+    rolling motion), that switch many times (just below it) and that slide (well below): the batch's largest
+    theta agrees with simulate_sliding's (phase by phase with solve_ivp events) to 1e-3 rad, and its
+    smallest normal force to 1 % of m g."""
+    top = DEFAULT_TOP
+    spins = np.array([100.0, 100.0, 60.0, 150.0])
+    mus = np.array([0.1, 0.028, 0.01, 0.02])
+    t_end = 0.6
+    out = sliding_outcomes(top, spins, mus, "coulomb", eps=0.0, t_end=t_end)
+    t = np.linspace(0.0, t_end, 1201)
+    for i, (w3, mu) in enumerate(zip(spins, mus)):
+        traj = sliding.simulate_sliding(top, [0.1, 0, 0, 0, 0, w3], t, mu, "coulomb", eps=0.0)
+        assert OUTCOMES[int(out.outcome[i])] == "not inverted"
+        assert abs(out.theta_max[i] - traj.theta.max()) < 1e-3
+        assert abs(out.min_normal_force[i] - traj.normal_force.min()) < 0.01 * top.m * top.g
+        if i == 0:
+            assert traj.switch_times == () and out.theta_max[i] == pytest.approx(0.1, abs=1e-12)
+        if i == 1:
+            assert len(traj.switch_times) > 10
+
+
 def test_inversion_map_shape_and_order():
     top = DEFAULT_TOP
     grid = inversion_map(top, [30.0, 100.0, 150.0], [0.3, 1.0], t_end=1.0)
@@ -96,8 +118,6 @@ def test_inversion_map_shape_and_order():
 @pytest.mark.parametrize("kwargs, message", [
     ({"friction": "dry"}, r"^friction must be one of"),
     ({"eps": 0.0}, r"^eps must be a positive smoothing speed"),
-    ({"friction": "coulomb", "eps": 0.0}, r"^eps must be positive for the batch integrator: Coulomb's law "
-                                          r"without smoothing \(eps = 0\) switches between stick and slip"),
     ({"theta0": 0.0}, r"^theta0 must"),
     ({"t_end": 0.0}, r"^t_end must be positive"),
     ({"t_end": np.inf}, r"^t_end must be finite"),

@@ -39,6 +39,16 @@ of the top are arrays in the kernel, one entry per run), and
 :func:`band_map` on a grid of (α, γ = I₁/I₃), the plane of the inversion band
 1 − α < γ < 1 + α.
 
+Coulomb's law without smoothing (``friction="coulomb", eps=0``) switches each run between slip
+and stick (:mod:`ttlib.sliding.stick_slip`).  Its runs integrate the sliding velocity
+:math:`v_A` in place of :math:`v_{xy}` (so that its error is absolute near :math:`v_A = 0`), with
+the rolling equations and :math:`\dot v_A = 0` while they stick.  The switches happen at step ends:
+a step in which the rolling force leaves the friction cone is retried, shortened by the secant
+rule, until the crossing falls in its last 0.1 %; a slip that would pass through zero within a
+step is retried shorter, and one that slows toward zero aims its next step there, until
+:math:`|v_A|` falls below ``SLIP_FLOOR``.  ``tests/test_inversion_map.py`` checks such runs
+against :func:`ttlib.sliding.simulate_sliding`, which locates every switch as a solver event.
+
 The crossing times of θ = π/2 and θ = π − 0.1 are found on the cubic Hermite
 interpolant of :math:`\cos\theta = \hat 3_z` over the step (values and
 derivatives :math:`(\omega\times\hat 3)_z` at both ends, error

@@ -9,6 +9,7 @@ from scipy.integrate import RK45
 
 from ..kinematics import euler_to_vector
 from ..sliding import PATCH_RADIUS, SINGULAR_MARGIN, check_friction_law, check_patch_radius, sliding_kernel
+from ..sliding.stick_slip import MAX_SWITCHES, SLIP_FLOOR, cone_excess, rolling_velocity, stick_kernel
 from ..top import TippeTop
 from ..validation import check_angle, check_real
 from .outcomes import INVERTED_THETA, SlidingOutcomes
@@ -70,6 +71,122 @@ def _batch_kernel(top: "TippeTop", mu: NDArray, friction: str, eps: float, patch
     return g
 
 
+class _StickSlipKernel:
+    """The batch kernel of Coulomb's law without smoothing, on the states Z = (omega, e3, v_A,xy): the
+    sliding velocity itself is integrated, so that its error is absolute near v_A = 0 (v_xy, of order
+    R omega, would carry an error rtol R omega there).  Per run (column) either the sliding equations
+    (kappa = mu/|v_A|, with d v_A/dt = dv/dt + (omega_dot x a + omega x a_dot)_xy) or, where ``stick`` is
+    True, the rolling ones (ttlib.sliding.stick_slip; d v_A/dt = 0).  Called like _batch_kernel's
+    function: ``f(Z) -> (dZ, g_n, c)`` (c = 1 while it sticks: no Painleve singularity without sliding)."""
+
+    def __init__(self, top: "_TopArrays", mu: NDArray, stick: NDArray) -> None:
+        self.top, self.mu, self.stick = top, mu, stick
+        self.slip = _batch_kernel(top, mu, "coulomb", 0.0, 0.0)
+        self.roll = stick_kernel(top)
+
+    def rolling_force(self, Z: NDArray) -> tuple:
+        zero = np.zeros(Z.shape[1])
+        return self.roll([Z[0], Z[1], Z[2], Z[3], Z[4], Z[5], zero, zero, zero])[1]
+
+    def __call__(self, Z: NDArray):
+        top, st = self.top, self.stick
+        zero = np.zeros(Z.shape[1])
+        dr, F = self.roll([Z[0], Z[1], Z[2], Z[3], Z[4], Z[5], zero, zero, zero])
+        Y = np.array(Z, dtype=float)
+        Y[6:8] = Z[6:8] + rolling_velocity(top, Z)
+        with np.errstate(divide="ignore", invalid="ignore"):   # the sliding law is not used where v_A = 0
+            ds, gs, cs = self.slip(Y)
+        w1, w2, w3, n1, n2, n3 = Z[:6]
+        o1, o2, o3, d1, d2, d3 = ds[:6]
+        Ra = top.R * top.alpha
+        a1, a2, a3 = Ra * n1, Ra * n2, Ra * n3 - top.R
+        dv1 = ds[6] + (o2 * a3 - o3 * a2) + Ra * (w2 * d3 - w3 * d2)
+        dv2 = ds[7] + (o3 * a1 - o1 * a3) + Ra * (w3 * d1 - w1 * d3)
+        dx = [np.where(st, dr[i], ds[i]) for i in range(6)] + [np.where(st, 0.0, dv1), np.where(st, 0.0, dv2)]
+        return dx, np.where(st, F[2], gs), np.where(st, 1.0, cs)
+
+    def take(self, keep: NDArray, top: "_TopArrays", mu: NDArray) -> "_StickSlipKernel":
+        return _StickSlipKernel(top, mu, self.stick[keep])
+
+
+def _settle(mu: NDArray, Z: NDArray, f: "_StickSlipKernel") -> tuple[NDArray, NDArray]:
+    """The runs (columns of the states Z of _StickSlipKernel) whose slip has ended: each sticks (v_A set
+    to 0) where the rolling force lies in the friction cone, and else starts to slip against it at
+    twice SLIP_FLOOR; returns the new states and which stick."""
+    F = f.rolling_force(Z)
+    inside = cone_excess(F, mu) <= 0.0
+    Z = Z.copy()
+    Z[6:8] = np.where(inside, 0.0, _slip_direction(F) * 2.0 * SLIP_FLOOR)
+    return Z, inside
+
+
+def _slip_direction(F: tuple) -> NDArray:
+    """(2, n): -F_xy/|F_xy| (where F_xy = 0, which only a run inside the cone has, 0)."""
+    norm = np.hypot(F[0], F[1])
+    safe = np.where(norm > 0.0, norm, 1.0)
+    return -np.array([F[0], F[1]]) / safe
+
+
+#: a switch from stick to slip is accepted at the end of a step if the rolling force left the friction
+#: cone in the step's last 0.1 %; else the step is retried, shortened to just past the crossing (secant)
+_ONSET_FRACTION = 0.999
+
+
+def _switches(f: "_StickSlipKernel", X: NDArray, Xn: NDArray, ok: NDArray, h: NDArray, h_next: NDArray,
+              r_old: NDArray) -> tuple:
+    """The step control of Coulomb's law without smoothing at a trial step X -> Xn (one column per run).
+
+    A run that sticks, whose rolling force leaves the cone (cone excess r from r_old <= 0 to r1 > 0)
+    before the step's last 0.1 %, retries a step that ends just past the crossing; a run that slips,
+    whose sliding velocity passed through zero within the step, retries a step that ends just before;
+    one that slips toward zero aims its next step there.  Returns (ok, h_next, arrive, onset, r1): the
+    accepted steps, the next steps, the runs whose slip ended (|v_A| <= SLIP_FLOOR) and those whose
+    stick ended, with the cone excess at Xn."""
+    st = f.stick
+    r1 = cone_excess(f.rolling_force(Xn), f.mu)
+    cross = st & (r1 > 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = np.where(cross, r_old / (r_old - r1), 1.0)
+    onset = cross & ((q >= _ONSET_FRACTION) | (r_old >= 0.0))
+    late = cross & ~onset
+    h_next = np.where(late, np.minimum(h_next, h * q * (1.0 + 5e-4)), h_next)
+    v0, v1 = X[6:8], Xn[6:8]
+    s0, s1 = np.hypot(v0[0], v0[1]), np.hypot(v1[0], v1[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        along = np.where(st, 1.0, (v0[0] * v1[0] + v0[1] * v1[1]) / s0)
+        passed = ~st & (along <= 0.0)
+        h_next = np.where(passed, np.minimum(h_next, h * (s0 / (s0 - along)) * 0.999), h_next)
+        ok = ok & ~late & ~passed
+        arrive = ~st & ok & (s1 <= SLIP_FLOOR)
+        closing = ~st & ok & ~arrive & (s1 < s0)
+        t_zero = np.where(closing, h * s1 / (s0 - s1), np.inf)
+    h_next = np.where(closing, np.minimum(h_next, 0.999 * t_zero), h_next)
+    return ok, h_next, arrive, onset & ok, r1
+
+
+def _switch(f: "_StickSlipKernel", X: NDArray, K0: NDArray, r_old: NDArray, r1: NDArray, ok: NDArray,
+            arrive: NDArray, onset: NDArray, g_old: NDArray, n_switch: NDArray, max_switches: int) -> tuple:
+    """The switches at the accepted step ends (X: the new states): a stick that ended starts to slip
+    against the rolling force, a slip that ended settles (_settle); the first stage K0 and the normal
+    force of the switched runs are re-evaluated.  Returns (X, K0, r_old, g_old, n_switch)."""
+    r_old = np.where(ok & f.stick, r1, r_old)
+    cols = arrive | onset
+    if not cols.any():
+        return X, K0, r_old, g_old, n_switch
+    n_switch = n_switch + cols
+    if n_switch.max() > max_switches:
+        raise RuntimeError(f"a run switched between stick and slip more than max_switches = {max_switches} times")
+    settled, inside = _settle(f.mu, X, f)
+    X = X.copy()
+    X[6:8] = np.where(arrive, settled[6:8],
+                      np.where(onset, 2.0 * SLIP_FLOOR * _slip_direction(f.rolling_force(X)), X[6:8]))
+    f.stick = np.where(arrive, inside, np.where(onset, False, f.stick))
+    dx, gn, _ = f(X)
+    K0 = np.where(cols, np.array(dx), K0)
+    r_old = np.where(cols & f.stick, cone_excess(f.rolling_force(X), f.mu), r_old)
+    return X, K0, r_old, np.where(cols, gn, g_old), n_switch
+
+
 def _hermite_root(y0: NDArray, d0: NDArray, y1: NDArray, d1: NDArray, h: NDArray, level: float) -> NDArray:
     """Where in [0, 1] the cubic Hermite interpolant (values y, time derivatives d, step h) first reaches
     ``level``, given y0 > level >= y1 (bisection to 2^-40, vectorised)."""
@@ -112,9 +229,6 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
               max_steps: int) -> SlidingOutcomes:
     """The batch integration of the module docstring (arguments validated here, the arrays flat)."""
     friction, eps = check_friction_law(friction, eps)
-    if eps == 0.0:
-        raise ValueError("eps must be positive for the batch integrator: Coulomb's law without smoothing "
-                         "(eps = 0) switches between stick and slip, which simulate_sliding does run by run")
     patch_radius = check_patch_radius(patch_radius)
     theta0 = check_angle("theta0", theta0)
     t_end = check_real("t_end", t_end)
@@ -129,7 +243,13 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
     top = params
 
     X = _initial_states(top, theta0, w3)
-    f = _batch_kernel(top, mus, friction, eps, patch_radius)
+    exact = eps == 0.0           # Coulomb's law without smoothing: stick and slip (module docstring)
+    if exact:                    # rows 6:8 hold v_A (0: every run starts rolling)
+        f = _StickSlipKernel(top, mus, np.ones(n, dtype=bool))
+        X[6:8] = 0.0
+        X, f.stick = _settle(mus, X, f)
+    else:
+        f = _batch_kernel(top, mus, friction, eps, patch_radius)
     # with the axis at rest and the contact at rest, g_n(0) = m g / c(0) > 0 and c(0) >= 1: every run can start
     dx, gn, fac = f(X)
     dx = np.array(dx)
@@ -150,6 +270,9 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
     K[0] = dx
     g_old, c_old = gn, fac
     attempts = 0
+    if exact:
+        r_old = cone_excess(f.rolling_force(X), mus)
+        n_switch = np.zeros(n, dtype=np.int64)
     while idx.size:
         attempts += 1
         if attempts > max_steps:
@@ -173,6 +296,8 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
         factor = np.where(ok, np.minimum(5.0, np.maximum(0.2, factor)),
                           np.where(np.isfinite(norm), np.clip(factor, 0.2, 1.0), 0.2))
         h_next = h * factor
+        if exact:
+            ok, h_next, arrive, onset, r1 = _switches(f, X, Xn, ok, h, h_next, r_old)
         if np.any(h_next[~ok] < 1e-14 * t_end):
             i = idx[~ok][np.argmin(h_next[~ok])]
             raise RuntimeError(f"step size underflow in run {i} (omega3 = {w3[i]!r}, mu = {mus[i]!r})")
@@ -210,6 +335,9 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
             g_old[a], c_old[a] = g1, c1
             done = np.zeros(idx.size, dtype=bool)
             done[a] = lift | sing | inv | (t1 >= t_end)
+            if exact:
+                X, K[0], r_old, g_old, n_switch = _switch(f, X, K[0], r_old, r1, ok, arrive, onset, g_old,
+                                                          n_switch, MAX_SWITCHES)
         else:
             done = np.zeros(idx.size, dtype=bool)
         h = h_next
@@ -218,7 +346,11 @@ def _outcomes(params: _TopArrays, w3: NDArray, mus: NDArray, shape: tuple, frict
             idx, t, h, X = idx[keep], t[keep], h[keep], X[:, keep]
             g_old, c_old = g_old[keep], c_old[keep]
             K = np.ascontiguousarray(K[:, :, keep])
-            f = _batch_kernel(top.take(idx), mus[idx], friction, eps, patch_radius)
+            if exact:
+                f = f.take(keep, top.take(idx), mus[idx])
+                r_old, n_switch = r_old[keep], n_switch[keep]
+            else:
+                f = _batch_kernel(top.take(idx), mus[idx], friction, eps, patch_radius)
 
     theta_max = np.arccos(np.clip(zmin, -1.0, 1.0))
     return SlidingOutcomes(

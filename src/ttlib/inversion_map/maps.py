@@ -38,7 +38,10 @@ def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction
     friction : str, optional
         The friction law, one of ``ttlib.sliding.FRICTION_LAWS``; default ``"viscous"``.
     eps : float, optional
-        Smoothing speed of the Coulomb laws [m/s], > 0.
+        Smoothing speed of the Coulomb laws [m/s], > 0; 0 for ``"coulomb"``
+        is Coulomb's law without smoothing: each run switches between stick
+        (the rolling equations) and slip as :mod:`ttlib.sliding.stick_slip`
+        describes, located at the step ends (module docstring).
     patch_radius : float, optional
         Contact-patch radius [m] of ``"coulomb-contensou"``, >= 0.
     theta0 : float, optional

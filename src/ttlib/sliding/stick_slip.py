@@ -16,13 +16,13 @@ located step end in the batch integrator of :mod:`ttlib.inversion_map`):
 
 * **slip → stick** when :math:`|v_A|` falls to :data:`SLIP_FLOOR` and the rolling force at that state
   (with the sliding removed) lies in the cone.  Coulomb's law stops a slip in finite time, so the
-  floor only cuts the last :math:`10^{-7}` m/s of it.  If the cone does not hold the rolling force
+  floor only cuts the last :math:`10^{-6}` m/s of it.  If the cone does not hold the rolling force
   there, the slip turns: it restarts as below, in the direction the force leaves the cone.
 * **stick → slip** when the rolling force reaches the edge of the cone, :math:`|F_{xy}| = \mu F_z`.
   The slip starts in the direction :math:`\hat u = -F_{xy}/|F_{xy}|` (friction at the edge of the cone
   keeps the direction of the force that rolling needed, and the friction opposes the slip), with the
   speed :math:`2\times` :data:`SLIP_FLOOR`: a jump of the centre of mass's velocity of
-  :math:`2\times10^{-7}` m/s, which changes the energy by at most :math:`2\times10^{-7}\,m|v_{CM}|`
+  :math:`2\times10^{-6}` m/s, which changes the energy by at most :math:`2\times10^{-6}\,m|v_{CM}|`
   per switch.
 
 :func:`stick_kernel` is the rolling right-hand side on the 13-component state of
@@ -48,7 +48,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: slip speed [m/s] at which a slip of the unregularised Coulomb law ends (and twice it, the speed at
 #: which one starts)
-SLIP_FLOOR = 1e-7
+SLIP_FLOOR = 1e-6
 
 
 def stick_kernel(top: "TippeTop") -> Callable[[Sequence], tuple[list, tuple]]:
@@ -211,7 +211,7 @@ def slip_start(top: "TippeTop", x: NDArray, F: Sequence) -> NDArray:
     >>> from ttlib.top import DEFAULT_TOP as top
     >>> x = np.array([0.0, 0.0, 100.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     >>> slip_start(top, x, (0.0, 0.3, 1.0))[11:].tolist()
-    [0.0, -2e-07]
+    [0.0, -2e-06]
     """
     x = np.array(x, dtype=float)
     norm = np.hypot(F[0], F[1])
