@@ -47,7 +47,7 @@ from ..validation import check_finite
 if TYPE_CHECKING:  # pragma: no cover
     from ..top import TippeTop
 
-__all__ = ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_point", "is_folded",
+__all__ = ["pole_series", "pole_series_closed_form", "kinetic_factors", "fold_gamma", "h_turning_point", "is_folded",
            "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]
 
 #: points on the circle of Cauchy's integral in :func:`pole_series`
@@ -140,8 +140,28 @@ def pole_series(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, order: int = 3
     return np.stack([(c[..., j] / rho[..., 0]**j).real for j in range(int(order))])
 
 
-def _kinetic_factors(z, al, k, ga):
-    r"""sympy: c1, c2 and h of :math:`Q_z = c_1N^2 + c_2ND` (units mR² = 1; :func:`kinetic_forms`)."""
+def kinetic_factors(z, al, k, ga) -> tuple:
+    r"""sympy: :math:`c_1, c_2` and h of :math:`\partial_z(V - U) = c_1N^2 + c_2ND` (:func:`kinetic_forms`).
+
+    Units :math:`mR^2 = 1`; :math:`N = \lambda + h(z)D`.
+
+    Parameters
+    ----------
+    z, al, k, ga : sympy.Expr
+        :math:`z = \cos\theta`, α, :math:`k = I_3/(mR^2)`, :math:`\gamma = I_1/I_3` (symbols or numbers).
+
+    Returns
+    -------
+    c1, c2, h : sympy.Expr
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> z = sp.Symbol("z")
+    >>> c1, c2, h = kinetic_factors(z, 4, 1, 1)          # c2 vanishes at z* = (1 + k)/alpha
+    >>> c2.subs(z, sp.Rational(1, 2)), c1.subs(z, 0)
+    (0, -4)
+    """
     import sympy as sp
 
     s2 = (1 - z) * (1 + z)
@@ -156,7 +176,7 @@ def _pole_series_closed_form():
     import sympy as sp
 
     t, al, k, ga = sp.symbols("t alpha k gamma", positive=True)
-    c1, c2, h = _kinetic_factors(-1 + t, al, k, ga)
+    c1, c2, h = kinetic_factors(-1 + t, al, k, ga)
     r = -sp.sqrt(ga + (al + 1) ** 2 / k) / (al + 1)
     n = 1 + r * h                                        # N / lambda on the line, n(t = 0) = 0
     n1 = sp.factor(sp.diff(n, t).subs(t, 0))
@@ -292,7 +312,7 @@ def _kinetic_forms_numeric():
     import sympy as sp
 
     z, al, k, ga = sp.symbols("z alpha k gamma", real=True)
-    c1, c2, h = _kinetic_factors(z, al, k, ga)
+    c1, c2, h = kinetic_factors(z, al, k, ga)
     hz = sp.diff(h, z)
     rows = [[c1, c2, sp.Integer(0)]]                            # Q_z = c1 N^2 + c2 N D
     for _ in range(2):                                          # d/dz at fixed (lambda, D): N_z = h' D

@@ -1,0 +1,266 @@
+r"""The two-well criterion of the folds in closed form, latitude by latitude.
+
+:mod:`ttlib.atlas.folds` reduces the folds to the criterion: some direction of (λ, D) has
+:math:`Q_z > 0 > Q_{zz}` at some z (:func:`ttlib.atlas.fold_witness`), where
+:math:`Q_z = \partial_z(V - U) = N G`, :math:`G = c_1N + c_2D` (:func:`ttlib.atlas.kinetic_forms`).
+At a fixed z with :math:`c_2 \ne 0` (every z unless :math:`\alpha > 1 + k`), (N, G) is a basis of
+the pair (λ, D), and
+
+.. math::
+
+   Q_{zz} = A N^2 + B NG + C G^2,\qquad
+   A = c_1' - \frac{c_1(c_1h' + c_2')}{c_2},\quad B = \frac{c_2'}{c_2},\quad C = \frac{h'}{c_2},
+
+which are rational in z (:func:`sector_forms_symbolic`).  In units :math:`mR^2 = 1`, with
+
+.. math::
+
+   L = 1 + k - \alpha z,\quad E = k\,d = (\alpha - z)^2 + \gamma(1 + k - z^2),\quad
+   K = \alpha^2 + (\gamma - 1)(1 + k),
+
+.. math::
+
+   P &= (\alpha z - 1)^3 + k\bigl[\alpha(\gamma - 1)z^3 + 3\alpha z - \alpha^2 - \gamma(1 + k) - 1\bigr]
+      = -LE - (1 - z^2)K(\alpha z - 1),\\
+   A &= \frac{-P}{\gamma^2k^2(1 - z^2)^3 L},\qquad
+   B = -\frac{X}{1 - z^2},\qquad C = \frac{\gamma^2k^2(1 - z^2)}{E},\\
+   X &= -2z + (1 - z^2)\frac{K(\alpha - z)}{LE},\qquad
+   Y = (1 - z^2)^2 AC = \frac{-P}{LE} = 1 + (1 - z^2)\frac{K(\alpha z - 1)}{LE}.
+
+Since Q_zz is even and :math:`Q_z > 0` is the pair of open quadrants NG > 0, and C > 0, the
+criterion holds at z iff :math:`A < 0`, or :math:`B < 0` and :math:`B^2 > 4AC`
+(:func:`closed_form_witness`); for :math:`\alpha < 1 + k`, where A > 0 everywhere (below), that is
+:math:`X > 2\sqrt{Y}`.  Proved from these forms (the folds chapter):
+
+* **no double zero of** :math:`c_1N + c_2D`: for :math:`\alpha \le 1 + k`, P < 0 on [−1, 1]
+  (:func:`double_zero_polynomial`), so A > 0, and on every ray :math:`\partial_z G = AN \ne 0`
+  wherever G = 0 (N ≠ 0 there off the lines of the vertical rotations);
+* **no fold at θ = 0**: for :math:`\alpha < 1 + k`, X is continuous on [−1, 1] with X(1) = −2, so
+  B > 0 and the criterion fails next to z = 1, uniformly on compact sets of such tops;
+* **the fold at θ = π recovered**: X(−1) = 2 = 2√Y(−1), and the sign of
+  :math:`2\sqrt{Y} - X` next to z = −1 is that of F = n − γe of :func:`ttlib.atlas.fold_gamma`.
+
+Not proved: that :math:`2\sqrt{Y} - X` has no interior double zero with X > 0 (an interior
+degenerate cusp) when α < 1 + k and γ < fold_gamma.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..validation import check_finite
+from .folds import kinetic_factors
+
+__all__ = ["sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
+           "double_zero_polynomial"]
+
+
+def _P(z, al, k, ga):
+    """P of the module docstring; numpy or sympy arguments."""
+    return (al * z - 1) ** 3 + k * (al * (ga - 1) * z**3 + 3 * al * z - al**2 - ga * (1 + k) - 1)
+
+
+def _closed_forms(z, al, k, ga) -> dict:
+    """L, E, K, P, A, B, C, X, Y of the module docstring (units mR² = 1); numpy or sympy arguments."""
+    s2 = (1 - z) * (1 + z)
+    L = 1 + k - al * z
+    E = (al - z) ** 2 + ga * (1 + k - z**2)
+    K = al**2 + (ga - 1) * (1 + k)
+    P = _P(z, al, k, ga)
+    X = -2 * z + s2 * K * (al - z) / (L * E)
+    return {"L": L, "E": E, "K": K, "P": P, "A": -P / (ga**2 * k**2 * s2**3 * L), "B": -X / s2,
+            "C": ga**2 * k**2 * s2 / E, "X": X, "Y": -P / (L * E)}
+
+
+@lru_cache(maxsize=None)
+def _sector_forms_symbolic():
+    import sympy as sp
+
+    z, al, k, ga = sp.symbols("z alpha k gamma", real=True)
+    c1, c2, h = kinetic_factors(z, al, k, ga)
+    hz = sp.diff(h, z)
+    derived = {"A": sp.diff(c1, z) - c1 * (c1 * hz + sp.diff(c2, z)) / c2,
+               "B": sp.diff(c2, z) / c2, "C": hz / c2}
+    return (z, al, k, ga), derived, _closed_forms(z, al, k, ga)
+
+
+def sector_forms_symbolic() -> tuple:
+    r"""The coefficients of :math:`Q_{zz} = AN^2 + BNG + CG^2` in sympy, derived and in closed form.
+
+    Derived: :math:`A, B, C` from :math:`c_1, c_2, h` (:func:`ttlib.atlas.kinetic_factors`) by
+    :math:`\partial_z(NG) = N_zG + NG_z` with :math:`N_z = h'D`, :math:`D = (G - c_1N)/c_2`.
+    Closed form: the module docstring's L, E, K, P, A, B, C, X, Y.  The two agree
+    (``tests/test_fold_criterion.py::test_closed_forms_are_the_derived_coefficients``).
+
+    Returns
+    -------
+    symbols : tuple of sympy.Symbol
+        ``(z, alpha, k, gamma)``, real.
+    derived : dict
+        ``"A", "B", "C"`` as derived.
+    closed : dict
+        ``"L", "E", "K", "P", "A", "B", "C", "X", "Y"`` in closed form [units mR² = 1].
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> (z, a, k, g), derived, closed = sector_forms_symbolic()
+    >>> sp.factor(closed["X"].subs(z, 1)), sp.factor(closed["Y"].subs(z, -1))
+    (-2, 1)
+    """
+    return _sector_forms_symbolic()
+
+
+class SectorForms(NamedTuple):
+    """Closed forms of :func:`sector_forms` at each z (units mR² = 1)."""
+
+    A: NDArray
+    B: NDArray
+    C: NDArray
+    P: NDArray
+    X: NDArray
+    Y: NDArray
+
+
+def _checked(alpha, k, gamma, z):
+    alpha, k, gamma = (float(check_finite(n, v)) for n, v in (("alpha", alpha), ("k", k), ("gamma", gamma)))
+    if alpha <= 0:
+        raise ValueError("alpha must be positive")
+    if k <= 0:
+        raise ValueError("k = I3/(m R^2) must be positive")
+    if gamma < 0.5:
+        raise ValueError("gamma = I1/I3 must be at least 1/2 (I3 <= 2 I1)")
+    z = np.asarray(check_finite("z", z), dtype=float)
+    if np.any(np.abs(z) >= 1):
+        raise ValueError("z must lie in (-1, 1)")
+    return alpha, k, gamma, z
+
+
+def sector_forms(alpha: float, k: float, gamma: float, z: ArrayLike) -> SectorForms:
+    r"""A, B, C of :math:`Q_{zz} = AN^2 + BNG + CG^2` and the polynomials P, X, Y at each z.
+
+    The closed forms of the module docstring, vectorised in z.  Where
+    :math:`L = 1 + k - \alpha z = 0` (:math:`z = z^*`, only if :math:`\alpha > 1 + k`) (N, G) is no
+    basis and A, B, X, Y are infinite there.
+
+    Parameters
+    ----------
+    alpha, k, gamma : float
+        :math:`\alpha > 0`, :math:`k = I_3/(mR^2) > 0`, :math:`\gamma = I_1/I_3 \ge 1/2`.
+    z : array_like
+        :math:`\cos\theta` in (−1, 1).
+
+    Returns
+    -------
+    SectorForms
+        Arrays of the shape of z [A, B, C in 1/(mR²) per the powers of N, G; P, X, Y: 1].
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    X tends to 2 at z = −1 and to −2 at z = 1:
+
+    >>> f = sector_forms(0.3, 0.4, 0.94, [-0.999999, 0.999999])
+    >>> [round(float(x), 4) for x in f.X], bool(np.all(f.A > 0) and np.all(f.P < 0))
+    ([2.0, -2.0], True)
+    """
+    alpha, k, gamma, z = _checked(alpha, k, gamma, z)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = _closed_forms(z, alpha, k, gamma)
+    return SectorForms(*(np.asarray(f[n], dtype=float) for n in SectorForms._fields))
+
+
+def closed_form_witness(alpha: float, k: float, gamma: float, z: ArrayLike) -> NDArray:
+    r"""Whether some direction has :math:`Q_z > 0 > Q_{zz}` at z, from the closed forms.
+
+    True iff :math:`A < 0`, or :math:`B < 0` and :math:`B^2 > 4AC` (the module docstring); the same
+    criterion as :func:`ttlib.atlas.fold_witness`, which searches the directions instead.  At
+    :math:`z = z^*` (L = 0) it answers True: there :math:`\alpha > 1 + k` and the top is folded by the
+    cusp mechanism.
+
+    Parameters
+    ----------
+    alpha, k, gamma : float
+        :math:`\alpha > 0`, :math:`k = I_3/(mR^2) > 0`, :math:`\gamma = I_1/I_3 \ge 1/2`.
+    z : array_like
+        :math:`\cos\theta` in (−1, 1).
+
+    Returns
+    -------
+    ndarray of bool, the shape of ``z``
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> z = np.linspace(-0.999, 0.999, 2001)
+    >>> bool(closed_form_witness(0.3, 0.4, 0.94, z).any()), bool(closed_form_witness(0.3, 0.4, 5.0, z).any())
+    (False, True)
+    """
+    f = sector_forms(alpha, k, gamma, z)
+    with np.errstate(invalid="ignore"):
+        out = (f.A < 0) | ((f.B < 0) & (f.B**2 > 4 * f.A * f.C))
+    return out | ~np.isfinite(f.A)
+
+
+def double_zero_polynomial(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: ArrayLike) -> NDArray:
+    r"""P(z), whose sign decides whether :math:`G = c_1N + c_2D` can have a double zero at z.
+
+    On a ray, where G = 0 and N ≠ 0, :math:`\partial_z G = AN` with
+    :math:`A = -P/(\gamma^2k^2(1 - z^2)^3 L)`, so a double zero needs P = 0 (or L = 0).  **For**
+    :math:`\alpha < 1 + k` **, P < 0 on [−1, 1]**: write
+    :math:`P = P_0 + \gamma k(\alpha z^3 - 1 - k)`, :math:`P_0 = (\alpha z - 1)^3 - k\,p(z)`,
+    :math:`p = \alpha z^3 - 3\alpha z + \alpha^2 + 1`.  The γ term is negative, as
+    :math:`\alpha z^3 \le \alpha < 1 + k`.  p decreases (:math:`p' = 3\alpha(z^2 - 1) \le 0`) to
+    :math:`p(1) = (\alpha - 1)^2 \ge 0`.  Where :math:`\alpha z \le 1`, :math:`P_0 \le 0`.  Where
+    :math:`\alpha z > 1` (so α > 1), :math:`0 < \alpha z - 1 \le \alpha - 1 < k`, so
+    :math:`(\alpha z - 1)^3 < k(\alpha z - 1)^2 \le k(\alpha - 1)^2 \le k\,p(z)` and again
+    :math:`P_0 < 0`.  (At :math:`\alpha = 1 + k`, :math:`P(1) = 0`.)
+
+    Parameters
+    ----------
+    alpha, k, gamma : array_like
+        :math:`\alpha > 0`, :math:`k > 0`, :math:`\gamma \ge 1/2`, broadcast with z.
+    z : array_like
+        :math:`\cos\theta` in [−1, 1].
+
+    Returns
+    -------
+    ndarray
+        P [1], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| > 1`.
+
+    Examples
+    --------
+    >>> z = np.linspace(-1, 1, 5)
+    >>> bool(np.all(double_zero_polynomial(0.3, 0.4, 5.0, z) < 0))       # alpha < 1 + k
+    True
+    >>> bool(np.any(double_zero_polynomial(3.0, 0.4, 1.0, z) > 0))       # alpha > 1 + k
+    True
+    """
+    alpha, k, gamma, z = (np.asarray(check_finite(n, v), dtype=float)
+                          for n, v in (("alpha", alpha), ("k", k), ("gamma", gamma), ("z", z)))
+    if np.any(alpha <= 0):
+        raise ValueError("alpha must be positive")
+    if np.any(k <= 0):
+        raise ValueError("k = I3/(m R^2) must be positive")
+    if np.any(gamma < 0.5):
+        raise ValueError("gamma = I1/I3 must be at least 1/2 (I3 <= 2 I1)")
+    if np.any(np.abs(z) > 1):
+        raise ValueError("z must lie in [-1, 1]")
+    out = np.asarray(_P(z, alpha, k, gamma), dtype=float)
+    return out[()] if out.ndim == 0 else out

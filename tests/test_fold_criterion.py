@@ -1,0 +1,168 @@
+"""The two-well criterion in closed form (ttlib.atlas.fold_criterion) and what it proves.
+
+Independent references: sympy derivatives of c1, c2, h (the derived coefficients); V itself in
+40-digit mpmath, differentiated by mpmath.diff; the direction search of fold_witness; the closed
+form of w2 (pole_series_closed_form) for the pole z = -1.
+"""
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings, strategies as st
+
+from ttlib import TippeTop
+from ttlib import atlas as A
+from ttlib.atlas import fold_criterion as FC
+from ttlib.potential import V_core, h_ratio, top_constants
+
+
+@st.composite
+def far_ratios(draw):
+    """(alpha, k, gamma) log-uniform far beyond tippe tops: 0.01 <= alpha <= 20, 0.005 <= k <= 50,
+    1/2 <= gamma <= 200."""
+    lo, hi = np.log([0.01, 0.005, 0.5]), np.log([20.0, 50.0, 200.0])
+    return tuple(float(np.exp(draw(st.floats(a, b)))) for a, b in zip(lo, hi))
+
+
+def test_closed_forms_are_the_derived_coefficients():
+    """A, B, C in closed form equal the ones derived from c1, c2, h; the identities of the module
+    docstring; X and Y at the poles; and the slope of 2 sqrt(Y) - X at z = -1 is 2F/((1+a+k)((1+a)^2+gk))
+    with F the numerator of w2 (the pole fold)."""
+    (z, a, k, g), derived, c = FC.sector_forms_symbolic()
+    for n in "ABC":
+        assert sp.simplify(sp.together(derived[n] - c[n])) == 0
+    assert sp.expand(-c["P"] - c["L"] * c["E"] - (1 - z**2) * c["K"] * (a * z - 1)) == 0
+    assert sp.simplify(c["Y"] - (1 - z**2) ** 2 * c["A"] * c["C"]) == 0
+    assert sp.simplify(c["E"] - k * (g + ((a - z) ** 2 + g * (1 - z**2)) / k)) == 0      # E = k d
+    assert [sp.factor(c[n].subs(z, s)) for n in "XY" for s in (-1, 1)] == [2, -2, 1, 1]
+    ap, kp, gp = sp.symbols("alpha k gamma", positive=True)
+    w2 = A.pole_series_closed_form()[2]
+    F = sp.factor(w2 * 8 * kp**2 * (1 + ap) ** 2 * ((1 + ap) ** 2 + gp * kp) ** 2 / (1 + ap + kp))
+    slope = sp.diff(c["Y"] - c["X"], z).subs(z, -1)          # d(2 sqrt Y)/dz = Y'/sqrt(Y), Y(-1) = 1
+    slope = slope.subs({a: ap, k: kp, g: gp})
+    assert sp.simplify(slope - 2 * F / ((1 + ap + kp) * ((1 + ap) ** 2 + gp * kp))) == 0
+
+
+@settings(max_examples=25, deadline=None)
+@given(p=far_ratios(), z0=st.floats(-0.98, 0.98), psi=st.floats(0.0, np.pi))
+def test_Qzz_against_40_digit_derivatives_of_V(p, z0, psi):
+    """At a direction (N, G) = (cos psi, sin psi), d2V/dz2 of V in 40-digit mpmath (m = R = 1) is
+    A N^2 + B N G + C G^2, and dV/dz + alpha m g R is N G."""
+    al, k, ga = p
+    if abs(1 + k - al * z0) < 1e-3 * (1 + k):
+        return                                                   # (N, G) is no basis at z*
+    top = TippeTop(m=1.0, R=1.0, alpha=al, I1=ga * k, I3=k)
+    c1, c2, _ = A.kinetic_forms(al, k, ga, z0)[0]
+    N, G = np.cos(psi), np.sin(psi)
+    D = (G - c1 * N) / c2
+    lam = N - float(h_ratio(top, z0)) * D
+    f = FC.sector_forms(al, k, ga, z0)
+    with mpmath.workdps(40):
+        cst = top_constants(top, mpmath.mpf)
+        Dm, lm = mpmath.mpf(D), mpmath.mpf(lam)
+
+        def V(z):
+            return V_core(cst, z, (1 - z) * (1 + z), Dm, lm, sqrt=mpmath.sqrt)
+        d1 = mpmath.diff(V, mpmath.mpf(z0), 1) + al * top.mgR
+        d2 = mpmath.diff(V, mpmath.mpf(z0), 2)
+    scale = abs(f.A) * N**2 + abs(f.B * N * G) + f.C * G**2
+    assert float(d1) == pytest.approx(N * G, abs=1e-9 * (abs(c1) * N**2 + abs(c2 * N * D) + 1e-300))
+    assert abs(float(d2) - (f.A * N**2 + f.B * N * G + f.C * G**2)) <= 1e-9 * scale
+
+
+@settings(max_examples=40, deadline=None)
+@given(far_ratios())
+def test_closed_form_witness_is_fold_witness(p):
+    """The closed-form criterion (A < 0, or B < 0 and B^2 > 4AC) against fold_witness, which searches
+    the directions of kinetic_forms, on 2001 latitudes of tops far beyond tippe tops."""
+    z = np.concatenate([-1 + np.geomspace(1e-7, 1e-2, 40), np.linspace(-0.99, 0.99, 2001),
+                        1 - np.geomspace(1e-7, 1e-2, 40)])
+    got, ref = FC.closed_form_witness(*p, z), A.fold_witness(*p, z)
+    f = FC.sector_forms(*p, z)
+    # where Q_zz is degenerate on the boundary of the sector the direction search may round either way
+    tight = np.abs(f.B**2 - 4 * f.A * f.C) <= 1e-9 * f.B**2
+    assert np.all((got == ref) | tight)
+
+
+@settings(max_examples=40, deadline=None)
+@given(far_ratios())
+def test_no_double_zero_of_G_below_alpha_one_plus_k(p):
+    """For alpha < 1 + k, P < 0 on [-1, 1] (so A > 0): its two parts, P0 <= 0 and the gamma term < 0,
+    on a dense grid, and A > 0 from the direction search: Q_zz > 0 on the line G = 0 of kinetic_forms."""
+    al, k, ga = p
+    al = min(al, 0.999 * (1 + k))
+    z = np.linspace(-1, 1, 4001)
+    P = FC.double_zero_polynomial(al, k, ga, z)
+    P0 = (al * z - 1) ** 3 - k * (al * z**3 - 3 * al * z + al**2 + 1)
+    assert np.allclose(P, P0 + ga * k * (al * z**3 - 1 - k), rtol=1e-12, atol=1e-12 * np.abs(P).max())
+    assert np.all(P < 0) and np.all(P0 <= 1e-12 * np.abs(P0).max())
+    zi = z[1:-1]
+    F = A.kinetic_forms(al, k, ga, zi)
+    c1, c2 = F[0, 0], F[0, 1]
+    N, D = c2, -c1                                               # G = c1 N + c2 D = 0
+    assert np.all(F[1, 0] * N**2 + F[1, 1] * N * D + F[1, 2] * D**2 > 0)
+
+
+def test_double_zero_polynomial_vanishes_only_past_the_cusp_boundary():
+    """P(1) = -(1 + k - alpha)((1 - alpha)^2 + gamma k): zero at alpha = 1 + k, positive beyond, where G can
+    have a double zero (and the top is folded by the cusp mechanism)."""
+    for k, ga in ((0.3, 1.0), (2.0, 7.0)):
+        assert float(FC.double_zero_polynomial(1 + k, k, ga, 1.0)) == pytest.approx(0.0, abs=1e-12)
+        al = 1.5 * (1 + k)
+        assert float(FC.double_zero_polynomial(al, k, ga, 1.0)) == pytest.approx(
+            -(1 + k - al) * ((1 - al) ** 2 + ga * k), rel=1e-12)
+        assert A.is_folded(TippeTop.from_ratios(m=0.02, R=0.02, alpha=al, beta=1 / k, gamma=ga))
+
+
+@settings(max_examples=40, deadline=None)
+@given(far_ratios())
+def test_no_witness_next_to_the_upright_pole(p):
+    """For alpha < 1 + k, X -> -2 at z = 1 and no direction has Q_z > 0 > Q_zz next to z = 1 (fold_witness,
+    down to 1e-12 from the pole), whatever gamma; for alpha < 1 and K >= 0 none on all of [alpha, 1)."""
+    al, k, ga = p
+    al = min(al, 0.99 * (1 + k))
+    z = 1 - np.geomspace(1e-12, 1e-6, 30)
+    assert not A.fold_witness(al, k, ga, z).any()
+    assert np.allclose(FC.sector_forms(al, k, ga, z).X, -2, atol=1e-3)
+    K = al**2 + (ga - 1) * (1 + k)
+    if al < 1 and K >= 0:
+        zz = np.linspace(al, 1 - 1e-9, 2001)
+        assert not A.fold_witness(al, k, ga, zz).any()
+        assert np.all(FC.sector_forms(al, k, ga, zz).B > 0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(far_ratios())
+def test_the_pole_fold_from_the_closed_form(p):
+    """Next to z = -1 the closed-form criterion holds iff gamma > fold_gamma (w2 < 0), for alpha < 1 + k
+    and |F| not within 1e-3 of zero."""
+    al, k, ga = p
+    al = min(al, 0.99 * (1 + k))
+    n = (1 + al) * ((3 - al) * (1 + al) + (3 + al) * k)
+    e = (1 + al) * (2 + k) - k**2
+    F = n - ga * e
+    if abs(F) < 1e-3 * (abs(n) + ga * abs(e)):
+        return
+    z = -1 + np.geomspace(1e-10, 1e-8, 5)
+    assert np.all(FC.closed_form_witness(al, k, ga, z) == (ga > A.fold_gamma(al, k)))
+
+
+def test_errors():
+    with pytest.raises(ValueError, match="alpha must be positive"):
+        FC.sector_forms(0.0, 0.4, 1.0, 0.0)
+    with pytest.raises(ValueError, match="k = I3"):
+        FC.closed_form_witness(0.3, -1.0, 1.0, 0.0)
+    with pytest.raises(ValueError, match="gamma = I1/I3"):
+        FC.sector_forms(0.3, 0.4, 0.3, 0.0)
+    with pytest.raises(ValueError, match=r"z must lie in \(-1, 1\)"):
+        FC.closed_form_witness(0.3, 0.4, 1.0, [0.0, 1.0])
+    with pytest.raises(ValueError, match="alpha must be positive"):
+        FC.double_zero_polynomial(-1.0, 0.4, 1.0, 0.0)
+    with pytest.raises(ValueError, match="k = I3"):
+        FC.double_zero_polynomial(0.3, 0.0, 1.0, 0.0)
+    with pytest.raises(ValueError, match="gamma = I1/I3"):
+        FC.double_zero_polynomial(0.3, 0.4, 0.2, 0.0)
+    with pytest.raises(ValueError, match=r"z must lie in \[-1, 1\]"):
+        FC.double_zero_polynomial(0.3, 0.4, 1.0, 1.5)
+    with pytest.raises(ValueError, match="alpha"):
+        FC.sector_forms(np.nan, 0.4, 1.0, 0.0)
