@@ -43,6 +43,32 @@ def test_closed_forms_are_the_derived_coefficients():
     assert sp.simplify(slope - 2 * F / ((1 + ap + kp) * ((1 + ap) ** 2 + gp * kp))) == 0
 
 
+def test_the_criterion_depends_on_gamma_through_w_only_and_w_increases():
+    """X and Y in terms of w = K/(LE) (no k, no gamma besides), and dw/dgamma = L/E^2."""
+    (z, a, k, g), _, c = FC.sector_forms_symbolic()
+    w = c["w"]
+    assert sp.simplify(c["X"] - (-2 * z + (1 - z**2) * (a - z) * w)) == 0
+    assert sp.simplify(c["Y"] - (1 + (1 - z**2) * (a * z - 1) * w)) == 0
+    assert sp.simplify(sp.diff(w, g) - c["L"] / c["E"] ** 2) == 0
+
+
+@settings(max_examples=30, deadline=None)
+@given(far_ratios())
+def test_latitude_margin_is_the_criterion(p):
+    """For alpha < 1 + k: closed_form_witness holds exactly where latitude_margin(alpha, z, w) < 0, and
+    increasing gamma (w up) keeps every witness at a latitude z < alpha with w > 0."""
+    al, k, ga = p
+    al = min(al, 0.99 * (1 + k))
+    z = np.linspace(-0.999, 0.999, 2001)
+    f = FC.sector_forms(al, k, ga, z)
+    chi = FC.latitude_margin(al, z, f.w)
+    sure = np.abs(chi) > 1e-9
+    assert np.array_equal(FC.closed_form_witness(al, k, ga, z)[sure], (chi < 0)[sure])
+    up = FC.closed_form_witness(al, k, 3 * ga, z)
+    keep = (chi < -1e-9) & (f.w > 0) & (z < al)
+    assert np.all(up[keep])
+
+
 @settings(max_examples=25, deadline=None)
 @given(p=far_ratios(), z0=st.floats(-0.98, 0.98), psi=st.floats(0.0, np.pi))
 def test_Qzz_against_40_digit_derivatives_of_V(p, z0, psi):
@@ -147,6 +173,47 @@ def test_the_pole_fold_from_the_closed_form(p):
     assert np.all(FC.closed_form_witness(al, k, ga, z) == (ga > A.fold_gamma(al, k)))
 
 
+@settings(max_examples=30, deadline=None)
+@given(far_ratios())
+def test_no_witness_where_K_is_negative(p):
+    """K = alpha^2 + (gamma - 1)(1 + k) < 0: fold_witness holds nowhere, and X < 1/(1 + k) where z > alpha."""
+    al, k, ga = p
+    al = min(al, 0.99 * (1 + k))
+    ga = 0.5 + (ga - 0.5) / 400 * (1 - al**2 / (1 + k) - 0.5) if 1 - al**2 / (1 + k) > 0.5 else None
+    if ga is None:
+        return
+    assert al**2 + (ga - 1) * (1 + k) < 0
+    z = np.concatenate([-1 + np.geomspace(1e-8, 1e-2, 40), np.linspace(-0.99, 0.99, 2001),
+                        1 - np.geomspace(1e-8, 1e-2, 40)])
+    assert not A.fold_witness(al, k, ga, z).any()
+    f = FC.sector_forms(al, k, ga, z)
+    assert np.all(f.X[z > al] < 1 / (1 + k)) and np.all(f.w < 0)
+
+
+@settings(max_examples=30, deadline=None)
+@given(far_ratios())
+def test_fold_gamma_margin(p):
+    """At gamma = fold_gamma the margin vanishes at z = -1 to second order; where e <= 0 it is the limit of
+    the margin as gamma -> infinity; and (checked, not proved) it is >= 0 on (-1, 1), over
+    0.01 <= alpha < 1 + k, 0.005 <= k <= 50."""
+    al, k, _ = p
+    al = min(al, 0.99 * (1 + k))
+    n = (1 + al) * ((3 - al) * (1 + al) + (3 + al) * k)
+    e = (1 + al) * (2 + k) - k**2
+    assert e <= 0 or n / e > 1 + al
+    z = np.concatenate([-1 + np.geomspace(1e-8, 1e-2, 40), np.linspace(-0.99, 0.99, 2001),
+                        1 - np.geomspace(1e-8, 1e-2, 40)])
+    m = FC.fold_gamma_margin(al, k, z)
+    if e <= 0:
+        big = FC.latitude_margin(al, z, FC.sector_forms(al, k, 1e9, z).w)
+        assert np.allclose(m, big, rtol=1e-6, atol=1e-6)
+    else:
+        t = np.array([1e-4, 2e-4])
+        m0 = FC.fold_gamma_margin(al, k, -1 + t)
+        assert abs(m0[1] / m0[0] - 4) < 0.05 or np.all(np.abs(m0) < 1e-12)
+    assert np.all(m >= -1e-12)
+
+
 def test_errors():
     with pytest.raises(ValueError, match="alpha must be positive"):
         FC.sector_forms(0.0, 0.4, 1.0, 0.0)
@@ -166,3 +233,13 @@ def test_errors():
         FC.double_zero_polynomial(0.3, 0.4, 1.0, 1.5)
     with pytest.raises(ValueError, match="alpha"):
         FC.sector_forms(np.nan, 0.4, 1.0, 0.0)
+    with pytest.raises(ValueError, match="alpha must be positive"):
+        FC.latitude_margin(0.0, 0.0, 1.0)
+    with pytest.raises(ValueError, match=r"z must lie in \[-1, 1\]"):
+        FC.latitude_margin(0.3, 1.5, 1.0)
+    with pytest.raises(ValueError, match="w must keep Y"):
+        FC.latitude_margin(0.3, 0.0, 2.0)
+    with pytest.raises(ValueError, match="alpha must be below 1 \\+ k"):
+        FC.fold_gamma_margin(2.0, 0.3, 0.0)
+    with pytest.raises(ValueError, match=r"z must lie in \(-1, 1\)"):
+        FC.fold_gamma_margin(0.3, 0.4, -1.0)

@@ -58,8 +58,8 @@ __all__ += ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_p
             "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]
 
 from .fold_criterion import (  # noqa: E402,F401
-    sector_forms_symbolic, SectorForms, sector_forms, closed_form_witness, double_zero_polynomial,
+    sector_forms_symbolic, SectorForms, sector_forms, closed_form_witness, double_zero_polynomial, latitude_margin,
 )
 
 __all__ += ["kinetic_factors", "sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
-            "double_zero_polynomial"]
+            "double_zero_polynomial", "latitude_margin"]

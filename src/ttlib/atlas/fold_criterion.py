@@ -40,8 +40,26 @@ criterion holds at z iff :math:`A < 0`, or :math:`B < 0` and :math:`B^2 > 4AC`
 * **the fold at θ = π recovered**: X(−1) = 2 = 2√Y(−1), and the sign of
   :math:`2\sqrt{Y} - X` next to z = −1 is that of F = n − γe of :func:`ttlib.atlas.fold_gamma`.
 
-Not proved: that :math:`2\sqrt{Y} - X` has no interior double zero with X > 0 (an interior
-degenerate cusp) when α < 1 + k and γ < fold_gamma.
+* **one zero of** :math:`Q_z` **per ray**: for :math:`\alpha < 1 + k` every zero of
+  :math:`Q_z = NG` on a ray is a zero of N, where :math:`Q_{zz} = CG^2 > 0`, or of G, where
+  :math:`Q_{zz} = AN^2 > 0` (N = G = 0 only at λ = D = 0), so it is crossed upwards, and there is
+  exactly one;
+* **monotone in γ**: X and Y depend on z, α and :math:`w = K/(LE)` only,
+  :math:`X = -2z + (1 - z^2)(\alpha - z)w`, :math:`Y = 1 + (1 - z^2)(\alpha z - 1)w`, so the criterion at z
+  is :math:`\chi(z, \alpha, w) = 2\sqrt{Y} - X < 0` (:func:`latitude_margin`), concave in w with
+  :math:`\chi(z, \alpha, 0) = 2(1 + z) > 0`; and :math:`\partial w/\partial\gamma = L/E^2 > 0`;
+* **no witness where K ≤ 0 or z ≥ α** (α < 1 + k): for w ≥ 0 and z ≥ α, X ≤ −2z < 0.  For
+  w < 0 (K < 0, so γ < 1): where z < α, X < −2z, which is negative for z > 0 and at most
+  2 ≤ 2√Y for z ≤ 0 (Y ≥ 1 there); where z > α (α < 1, Y ≥ 1),
+  :math:`X < (1 - z^2)(1 - \alpha z)|w| \le \frac{1-\gamma}{\gamma}\,\frac{1 - \alpha z}{1 + k - \alpha z}\,
+  \frac{(1 + k)(1 - z^2)}{1 + k - z^2} \le \frac{1}{1 + k} < 2 \le 2\sqrt{Y}` (using
+  :math:`|K| \le (1-\gamma)(1+k)`, :math:`E \ge \gamma(1 + k - z^2)`, γ ≥ 1/2 and
+  :math:`c/(c + k) \le 1/(1 + k)` for c ≤ 1).
+
+Not proved: that :math:`\chi` has no interior double zero (an interior degenerate cusp) when
+α < 1 + k and γ < fold_gamma.  By the last two points this is a statement in (α, k) alone:
+χ ≥ 0 on (−1, 1) at the w of γ = fold_gamma (where e > 0), or of γ → ∞ (where e ≤ 0)
+(:func:`fold_gamma_margin`); every smaller γ then has w in [0, that w] or w < 0.
 """
 from __future__ import annotations
 
@@ -55,7 +73,7 @@ from ..validation import check_finite
 from .folds import kinetic_factors
 
 __all__ = ["sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
-           "double_zero_polynomial"]
+           "double_zero_polynomial", "latitude_margin", "fold_gamma_margin"]
 
 
 def _P(z, al, k, ga):
@@ -70,8 +88,9 @@ def _closed_forms(z, al, k, ga) -> dict:
     E = (al - z) ** 2 + ga * (1 + k - z**2)
     K = al**2 + (ga - 1) * (1 + k)
     P = _P(z, al, k, ga)
-    X = -2 * z + s2 * K * (al - z) / (L * E)
-    return {"L": L, "E": E, "K": K, "P": P, "A": -P / (ga**2 * k**2 * s2**3 * L), "B": -X / s2,
+    w = K / (L * E)
+    X = -2 * z + s2 * (al - z) * w
+    return {"L": L, "E": E, "K": K, "w": w, "P": P, "A": -P / (ga**2 * k**2 * s2**3 * L), "B": -X / s2,
             "C": ga**2 * k**2 * s2 / E, "X": X, "Y": -P / (L * E)}
 
 
@@ -92,7 +111,7 @@ def sector_forms_symbolic() -> tuple:
 
     Derived: :math:`A, B, C` from :math:`c_1, c_2, h` (:func:`ttlib.atlas.kinetic_factors`) by
     :math:`\partial_z(NG) = N_zG + NG_z` with :math:`N_z = h'D`, :math:`D = (G - c_1N)/c_2`.
-    Closed form: the module docstring's L, E, K, P, A, B, C, X, Y.  The two agree
+    Closed form: the module docstring's L, E, K, w, P, A, B, C, X, Y.  The two agree
     (``tests/test_fold_criterion.py::test_closed_forms_are_the_derived_coefficients``).
 
     Returns
@@ -102,7 +121,7 @@ def sector_forms_symbolic() -> tuple:
     derived : dict
         ``"A", "B", "C"`` as derived.
     closed : dict
-        ``"L", "E", "K", "P", "A", "B", "C", "X", "Y"`` in closed form [units mR² = 1].
+        ``"L", "E", "K", "w", "P", "A", "B", "C", "X", "Y"`` in closed form [units mR² = 1].
 
     Examples
     --------
@@ -123,6 +142,7 @@ class SectorForms(NamedTuple):
     P: NDArray
     X: NDArray
     Y: NDArray
+    w: NDArray
 
 
 def _checked(alpha, k, gamma, z):
@@ -156,7 +176,7 @@ def sector_forms(alpha: float, k: float, gamma: float, z: ArrayLike) -> SectorFo
     Returns
     -------
     SectorForms
-        Arrays of the shape of z [A, B, C in 1/(mR²) per the powers of N, G; P, X, Y: 1].
+        Arrays of the shape of z [A, B, C in 1/(mR²) per the powers of N, G; P, X, Y, w: 1].
 
     Raises
     ------
@@ -264,3 +284,96 @@ def double_zero_polynomial(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: 
         raise ValueError("z must lie in [-1, 1]")
     out = np.asarray(_P(z, alpha, k, gamma), dtype=float)
     return out[()] if out.ndim == 0 else out
+
+
+def latitude_margin(alpha: float, z: ArrayLike, w: ArrayLike) -> NDArray:
+    r"""The margin :math:`\chi = 2\sqrt{Y} - X` of the criterion at z, as a function of :math:`w = K/(LE)`.
+
+    :math:`X = -2z + (1 - z^2)(\alpha - z)w`, :math:`Y = 1 + (1 - z^2)(\alpha z - 1)w` (the module
+    docstring).  For :math:`\alpha < 1 + k` the criterion holds at z iff :math:`\chi < 0`; at the w
+    of a top Y > 0 (:func:`double_zero_polynomial`).  Concave in w, :math:`\chi(w = 0) = 2(1 + z)`.
+
+    Parameters
+    ----------
+    alpha : float
+        :math:`\alpha > 0`.
+    z : array_like
+        :math:`\cos\theta` in [−1, 1].
+    w : array_like
+        :math:`K/(LE)`, broadcast with z, with :math:`Y \ge 0`.
+
+    Returns
+    -------
+    ndarray
+        χ [1], the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        If α ≤ 0, |z| > 1, or Y < 0.
+
+    Examples
+    --------
+    >>> f = sector_forms(0.3, 0.4, 5.0, [-0.999, 0.0])                 # folded at the pole
+    >>> [bool(m < 0) for m in latitude_margin(0.3, [-0.999, 0.0], f.w)]
+    [True, False]
+    """
+    alpha = float(check_finite("alpha", alpha))
+    if alpha <= 0:
+        raise ValueError("alpha must be positive")
+    z, w = np.broadcast_arrays(np.asarray(check_finite("z", z), dtype=float),
+                               np.asarray(check_finite("w", w), dtype=float))
+    if np.any(np.abs(z) > 1):
+        raise ValueError("z must lie in [-1, 1]")
+    s2 = (1 - z) * (1 + z)
+    Y = 1 + s2 * (alpha * z - 1) * w
+    if np.any(Y < 0):
+        raise ValueError("w must keep Y = 1 + (1 - z^2)(alpha z - 1) w >= 0")
+    out = 2 * np.sqrt(Y) - (-2 * z + s2 * (alpha - z) * w)
+    return out[()] if out.ndim == 0 else out
+
+
+def fold_gamma_margin(alpha: float, k: float, z: ArrayLike) -> NDArray:
+    r"""The margin χ at each z of the top with this α, k and the largest unfolded γ (fold_gamma, or γ → ∞).
+
+    With :math:`\gamma_f` = :func:`ttlib.atlas.fold_gamma` (α, k) = n/e where e > 0, w is
+    :math:`K/(LE)` at :math:`\gamma = \gamma_f`; where e ≤ 0, its limit
+    :math:`(1 + k)/(L(1 + k - z^2))` as γ → ∞.  Since w increases with γ and χ is concave in w
+    (the module docstring), **the tops (α, k, γ) with γ below** :math:`\gamma_f` **are all unfolded iff
+    this margin is ≥ 0 on (−1, 1)**.  It vanishes at z = −1 with zero slope (F = 0 there).
+
+    Parameters
+    ----------
+    alpha, k : float
+        :math:`0 < \alpha < 1 + k` (then n/e > 1 + α where e > 0, by the identity of
+        :func:`ttlib.atlas.fold_gamma`).
+    z : array_like
+        :math:`\cos\theta` in (−1, 1).
+
+    Returns
+    -------
+    ndarray
+        χ [1], the shape of z.
+
+    Raises
+    ------
+    ValueError
+        If a parameter breaks its condition or :math:`|z| \ge 1`.
+
+    Examples
+    --------
+    >>> z = np.linspace(-0.999, 0.999, 1999)
+    >>> bool(fold_gamma_margin(0.3, 0.4, z).min() >= 0), bool(fold_gamma_margin(0.3, 3.0, z).min() >= 0)
+    (True, True)
+    """
+    alpha, k, _, z = _checked(alpha, k, 0.5, z)
+    if alpha >= 1 + k:
+        raise ValueError("alpha must be below 1 + k (beyond it the top folds by the cusp mechanism)")
+    n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
+    e = (1 + alpha) * (2 + k) - k**2
+    L = 1 + k - alpha * z
+    if e > 0:
+        w = _closed_forms(z, alpha, k, n / e)["w"]
+    else:
+        w = (1 + k) / (L * (1 + k - z**2))
+    return latitude_margin(alpha, z, w)
