@@ -59,7 +59,8 @@ __all__ += ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_p
 
 from .fold_criterion import (  # noqa: E402,F401
     sector_forms_symbolic, SectorForms, sector_forms, closed_form_witness, double_zero_polynomial, latitude_margin,
+    fold_gamma_margin,
 )
 
 __all__ += ["kinetic_factors", "sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
-            "double_zero_polynomial", "latitude_margin"]
+            "double_zero_polynomial", "latitude_margin", "fold_gamma_margin"]

@@ -24,8 +24,11 @@ exactly for those tops.  Two mechanisms are proved here:
    proposition of the atlas chapter; :func:`kinetic_forms`), :math:`Q_z` has three zeros on that ray: Q itself has two
    wells, and so has V for large λ.
 
-The sign test :func:`is_folded` combines both.  Whether there is a third mechanism is not
-proved: :func:`fold_scan` tests the criterion itself (exactly in the direction of (D, λ), by the
+The sign test :func:`is_folded` combines both.  That there is no third mechanism is proved in
+part in :mod:`ttlib.atlas.fold_criterion` (the criterion latitude by latitude in closed form: no
+double zero of :math:`c_1N + c_2D`, no fold at θ = 0, monotone in γ), which reduces the rest (no
+interior degenerate cusp) to one inequality in (α, k), :func:`ttlib.atlas.fold_gamma_margin` ≥ 0,
+checked, not proved.  Independently, :func:`fold_scan` tests the criterion itself (exactly in the direction of (D, λ), by the
 factorisation :math:`\partial_z(V - U) = N(c_1N + c_2D)` of :func:`kinetic_forms`, on a z grid),
 and it agrees with :func:`is_folded` on every top tried: 600 random tops log-uniform in
 :math:`0.02 \le \alpha \le 5`, :math:`0.01 \le k \le 10`, :math:`1/2 \le \gamma \le 50` (the folds
@@ -477,9 +480,10 @@ def is_folded(top: "TippeTop") -> bool:
 
     True iff :math:`\gamma > ` :func:`fold_gamma` (α, k) (at the inverted pole) or
     :math:`\alpha > 1 + k` (two cusp latitudes, :func:`h_turning_point`).  Both are sufficient
-    (proved in the module docstring).  That they are also necessary is checked, not proved:
-    :func:`fold_scan`, which tests the two-well criterion directly, agrees with it on every top
-    sampled (the module docstring gives the ranges).
+    (proved in the module docstring).  That they are also necessary is proved up to one inequality
+    in (α, k), :func:`ttlib.atlas.fold_gamma_margin` ≥ 0, which is checked, not proved
+    (:mod:`ttlib.atlas.fold_criterion`); :func:`fold_scan`, which tests the two-well criterion
+    directly, agrees with it on every top sampled (the module docstring gives the ranges).
 
     Parameters
     ----------
