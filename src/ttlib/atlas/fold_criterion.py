@@ -145,16 +145,19 @@ class SectorForms(NamedTuple):
     w: NDArray
 
 
-def _checked(alpha, k, gamma, z):
-    alpha, k, gamma = (float(check_finite(n, v)) for n, v in (("alpha", alpha), ("k", k), ("gamma", gamma)))
-    if alpha <= 0:
+def _checked(alpha, k, gamma, z, closed: bool = False):
+    """The parameters as arrays, validated; z in (−1, 1), or in [−1, 1] if ``closed``."""
+    alpha, k, gamma, z = (np.asarray(check_finite(n, v), dtype=float)
+                          for n, v in (("alpha", alpha), ("k", k), ("gamma", gamma), ("z", z)))
+    if np.any(alpha <= 0):
         raise ValueError("alpha must be positive")
-    if k <= 0:
+    if np.any(k <= 0):
         raise ValueError("k = I3/(m R^2) must be positive")
-    if gamma < 0.5:
+    if np.any(gamma < 0.5):
         raise ValueError("gamma = I1/I3 must be at least 1/2 (I3 <= 2 I1)")
-    z = np.asarray(check_finite("z", z), dtype=float)
-    if np.any(np.abs(z) >= 1):
+    if closed and np.any(np.abs(z) > 1):
+        raise ValueError("z must lie in [-1, 1]")
+    if not closed and np.any(np.abs(z) >= 1):
         raise ValueError("z must lie in (-1, 1)")
     return alpha, k, gamma, z
 
@@ -192,6 +195,7 @@ def sector_forms(alpha: float, k: float, gamma: float, z: ArrayLike) -> SectorFo
     ([2.0, -2.0], True)
     """
     alpha, k, gamma, z = _checked(alpha, k, gamma, z)
+    alpha, k, gamma = float(alpha), float(k), float(gamma)
     with np.errstate(divide="ignore", invalid="ignore"):
         f = _closed_forms(z, alpha, k, gamma)
     return SectorForms(*(np.asarray(f[n], dtype=float) for n in SectorForms._fields))
@@ -272,16 +276,7 @@ def double_zero_polynomial(alpha: ArrayLike, k: ArrayLike, gamma: ArrayLike, z: 
     >>> bool(np.any(double_zero_polynomial(3.0, 0.4, 1.0, z) > 0))       # alpha > 1 + k
     True
     """
-    alpha, k, gamma, z = (np.asarray(check_finite(n, v), dtype=float)
-                          for n, v in (("alpha", alpha), ("k", k), ("gamma", gamma), ("z", z)))
-    if np.any(alpha <= 0):
-        raise ValueError("alpha must be positive")
-    if np.any(k <= 0):
-        raise ValueError("k = I3/(m R^2) must be positive")
-    if np.any(gamma < 0.5):
-        raise ValueError("gamma = I1/I3 must be at least 1/2 (I3 <= 2 I1)")
-    if np.any(np.abs(z) > 1):
-        raise ValueError("z must lie in [-1, 1]")
+    alpha, k, gamma, z = _checked(alpha, k, gamma, z, closed=True)
     out = np.asarray(_P(z, alpha, k, gamma), dtype=float)
     return out[()] if out.ndim == 0 else out
 
@@ -367,6 +362,7 @@ def fold_gamma_margin(alpha: float, k: float, z: ArrayLike) -> NDArray:
     (True, True)
     """
     alpha, k, _, z = _checked(alpha, k, 0.5, z)
+    alpha, k = float(alpha), float(k)
     if alpha >= 1 + k:
         raise ValueError("alpha must be below 1 + k (beyond it the top folds by the cusp mechanism)")
     n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
