@@ -134,7 +134,19 @@ def sector_forms_symbolic() -> tuple:
 
 
 class SectorForms(NamedTuple):
-    """Closed forms of :func:`sector_forms` at each z (units mR² = 1)."""
+    """Closed forms of :func:`sector_forms` at each z (units mR² = 1).
+
+    Parameters
+    ----------
+    A, B, C : ndarray
+        The coefficients of :math:`Q_{zz} = AN^2 + BNG + CG^2` [1/(mR²)].
+    P : ndarray
+        The cubic whose sign is that of −A where L > 0 (:func:`double_zero_polynomial`) [1].
+    X, Y : ndarray
+        :math:`X = -(1 - z^2)B`, :math:`Y = (1 - z^2)^2AC` [1].
+    w : ndarray
+        :math:`K/(LE)` [1].
+    """
 
     A: NDArray
     B: NDArray
