@@ -1,10 +1,13 @@
-"""The Coulomb-Contensou law of ttlib.sliding: its approximation against the exact patch integrals, Jellett's
-lambda changed by the drilling torque exactly as d(lambda)/dt = T (1 - alpha cos theta), the energy balance with
-the power of force and torque, the limits a_c -> 0 (Coulomb) and rolling, and every refused argument."""
+"""The Coulomb-Contensou law of ttlib.sliding: the closed form of the patch integrals (complete elliptic
+integrals) against their quadrature, against the hypergeometric series and the limits, the regularised factors,
+Jellett's lambda changed by the drilling torque exactly as d(lambda)/dt = T (1 - alpha cos theta), the energy
+balance with the power of force and torque, the limits a_c -> 0 (Coulomb) and rolling, and every refused
+argument."""
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 from scipy.integrate import cumulative_simpson
+from scipy.special import hyp2f1
 
 from ttlib import DEFAULT_TOP, inversion_map, simulation, sliding
 from ttlib.kinematics import body_axis_1, euler_to_vector
@@ -30,34 +33,125 @@ def test_patch_integrals_limits_by_expansion():
     assert f2 == pytest.approx(f1, rel=1e-8) and t2 == pytest.approx(-t1, rel=1e-8)
 
 
-def test_rational_approximation_against_patch_integrals():
-    """The factors of contensou_factors are within 12 % (force) and 17 % (torque) of the exact integrals over
-    1e-3 <= |v_A|/|a_c w_z| <= 1e3 (41 ratios), and within 1e-3 at both ends."""
-    x = np.geomspace(1e-3, 1e3, 41)
-    exact = np.array([sliding.contensou_patch_integrals(v, 1.0) for v in x])
-    k, t = sliding.contensou_factors(x**2, 1.0, 1e-12)
-    err_f = np.abs(k * x / exact[:, 0] - 1)
-    err_t = np.abs(-t / exact[:, 1] - 1)
-    assert err_f.max() < 0.12 and err_t.max() < 0.17
-    assert max(err_f[0], err_f[-1], err_t[0], err_t[-1]) < 1e-3
-    # the first-order Pade approximant, b = 1 and c = 8/3 from the slopes: three times less accurate
-    pade_f, pade_t = x / (x + 1), (2 / 3) / (1 + 8 / 3 * x)
-    assert 0.40 < np.abs(pade_f / exact[:, 0] - 1).max() < 0.42 and 0.47 < np.abs(pade_t / exact[:, 1] - 1).max() < 0.49
+#: ratios x = v/|w| where the closed form changes branch or formula: x = 1 (inside/outside the patch, where
+#: the kernel has a kink) and m = x^2 or 1/x^2 = 0.05 (Taylor series / elliptic integrals)
+EDGES = [1.0, 1 - 1e-9, 1 + 1e-9, 1 - 1e-3, 1 + 1e-3, np.sqrt(0.05) * (1 - 1e-9), np.sqrt(0.05) * (1 + 1e-9),
+         np.sqrt(20.0) * (1 - 1e-9), np.sqrt(20.0) * (1 + 1e-9), 1e-4, 1e4]
+
+
+def _assert_matches_quadrature(x, w):
+    f, tau = sliding.contensou_closed_form(x * abs(w), w)
+    qf, qtau = sliding.contensou_patch_integrals(x * abs(w), w)
+    # 2e-10 relative: the quadrature's own error (it is 1e-15 against 20-digit quadrature in mpmath)
+    # (the quadrature gives the torque signed, odd in w; the closed form its magnitude)
+    assert f == pytest.approx(qf, rel=2e-10, abs=1e-15) and tau == pytest.approx(np.sign(w) * qtau, rel=2e-10)
+
+
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")
+@settings(max_examples=20, phases=SLOW_PHASES)
+@given(log_x=st.floats(-4.0, 4.0), w=st.sampled_from([1.0, -3.0, 2e-3]))
+def test_closed_form_matches_quadrature(log_x, w):
+    """The closed form in elliptic integrals equals the 2-D quadrature of Coulomb's law over the patch to 2e-10,
+    on 1e-4 <= x = v/|w| <= 1e4 (hypothesis-drawn, log-uniform) ..."""
+    _assert_matches_quadrature(10.0**log_x, w)
+
+
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")
+@pytest.mark.parametrize("x", EDGES)
+def test_closed_form_matches_quadrature_at_the_edges(x):
+    """... and at both sides of every change of branch (x = 1, the Taylor series' threshold) and at the ends."""
+    _assert_matches_quadrature(x, 1.0)
+
+
+@pytest.mark.parametrize("x", np.geomspace(1.0, 1e4, 9).tolist() + EDGES)
+def test_closed_form_is_hypergeometric(x):
+    """For x >= 1 the integrals are f = 2F1(-1/2, 1/2; 2; 1/x^2) and tau = 2F1(1/2, 1/2; 3; 1/x^2) / (4 x), and
+    for x <= 1 f = x 2F1(-1/2, 1/2; 2; x^2) (scipy's hyp2f1, an independent evaluation; 1e-13)."""
+    f, tau = sliding.contensou_closed_form(x, 1.0)
+    if x >= 1.0:
+        assert f == pytest.approx(hyp2f1(-0.5, 0.5, 2.0, 1 / x**2), rel=1e-13)
+        assert tau == pytest.approx(hyp2f1(0.5, 0.5, 3.0, 1 / x**2) / (4 * x), rel=1e-13)
+    else:
+        assert f == pytest.approx(x * hyp2f1(-0.5, 0.5, 2.0, x**2), rel=1e-13)
+
+
+def test_closed_form_limits_and_continuity():
+    """f = x - x^3/8, tau = 2/3 - x^2/2 as x -> 0; f = 1 - 1/(8 x^2), tau = 1/(4 x) + 1/(48 x^3) as x -> infinity
+    (each to within the next order); at x = 1, f = 8/(3 pi) and tau = 8/(9 pi), with the slopes f' = 4/(3 pi) =
+    -tau' from both sides (with Phi = pi times the integral of |rho - P| over the patch, f = Phi'/pi, so
+    f'(1) = (Laplacian of Phi - Phi')/pi = (4 - 8/3)/pi, 4 being the 1/r potential of the unit disc at its rim),
+    and tau' = -x f' everywhere (tau = (Phi - x Phi')/pi)."""
+    for x in (1e-4, 1e-3):
+        f, tau = sliding.contensou_closed_form(x, 1.0)
+        assert abs(f - (x - x**3 / 8)) < x**5 + 1e-15 * f and abs(tau - (2 / 3 - x**2 / 2)) < x**4 + 1e-15
+    for x in (1e3, 1e4):
+        f, tau = sliding.contensou_closed_form(x, 1.0)
+        assert abs(f - (1 - 1 / (8 * x**2))) < 1 / x**4 + 1e-15
+        assert abs(tau - (1 / (4 * x) + 1 / (48 * x**3))) < 1 / x**5 + 1e-15 * tau
+    f1, t1 = sliding.contensou_closed_form(1.0, 1.0)
+    assert f1 == pytest.approx(8 / (3 * np.pi), rel=1e-15) and t1 == pytest.approx(8 / (9 * np.pi), rel=1e-15)
+    d = 1e-6
+    (fm, tm), (fp, tp) = sliding.contensou_closed_form(1 - d, 1.0), sliding.contensou_closed_form(1 + d, 1.0)
+    for slope_f, slope_t in (((f1 - fm) / d, (t1 - tm) / d), ((fp - f1) / d, (tp - t1) / d)):
+        assert slope_f == pytest.approx(4 / (3 * np.pi), rel=1e-4) and slope_t == pytest.approx(-slope_f, rel=1e-4)
+    for x in (1e-2, 0.3, 0.9, 1.1, 3.0, 1e2):   # central differences, step 1e-5 x
+        h = 1e-5 * x
+        (fa, ta), (fb, tb) = sliding.contensou_closed_form(x - h, 1.0), sliding.contensou_closed_form(x + h, 1.0)
+        assert (tb - ta) == pytest.approx(-x * (fb - fa), rel=1e-6)
+    # an array gives what the floats give, element by element
+    x = np.array(EDGES)
+    fa, ta = sliding.contensou_closed_form(x, 1.0)
+    assert np.array_equal(fa, [sliding.contensou_closed_form(v, 1.0)[0] for v in x])
+    assert np.array_equal(ta, [sliding.contensou_closed_form(v, 1.0)[1] for v in x])
+
+
+@given(speed=st.floats(0.0, 10.0), w=st.floats(-10.0, 10.0), eps=st.floats(1e-8, 1e-1))
+def test_factors_are_the_regularised_exact_law(speed, w, eps):
+    """k = f(s/W)/s and t = -(w/W_e) tau(s/W_e) with the closed form, s = sqrt(v^2 + eps^2), W_e = sqrt(w^2 +
+    eps^2), W = W_e - eps; the force is below mu g_n, the torque below 2/3 mu g_n a_c against the spin, and
+    at w = 0 the factor is Coulomb's 1/s exactly."""
+    k, t = sliding.contensou_factors(speed**2, w, eps)
+    s, we = (speed**2 + eps**2) ** 0.5, (w**2 + eps**2) ** 0.5
+    assert isinstance(k, float) and isinstance(t, float) and k > 0 and k * speed <= 1.0 + 1e-15
+    assert abs(t) <= 2 / 3 * (1 + 1e-15) and (t == 0.0 or np.sign(t) == -np.sign(w))
+    if we - eps > 0.0:
+        f, _ = sliding.contensou_closed_form(s, we - eps)
+        assert k == pytest.approx(f / s, rel=1e-13)
+    else:
+        assert k == pytest.approx(1 / s, rel=1e-15)
+    _, tau = sliding.contensou_closed_form(s, we)
+    assert t == pytest.approx(-w / we * tau, rel=1e-13, abs=1e-300)
+    k0, t0 = sliding.contensou_factors(speed**2, 0.0, eps)
+    assert k0 == pytest.approx(1 / s, rel=1e-15) and t0 == 0.0
+
+
+def test_factors_near_the_sticking_point():
+    """At v = w = 0 (the set-valued point) the regularised factors are finite: k = 1/eps (the viscous law
+    mu g_n v_A / eps), t = 0; for |w| << eps at v = 0 the torque is linear in w, t = -(w/eps) tau(1) with
+    tau(1) = 8/(9 pi) (s = W_eps = eps); a spin |w| >> eps feels the exact pure-spin torque 2/3."""
+    eps = 1e-3
+    k, t = sliding.contensou_factors(0.0, 0.0, eps)
+    assert k == 1 / eps and t == 0.0
+    for w in (1e-9, -1e-9):
+        assert sliding.contensou_factors(0.0, w, eps)[1] == pytest.approx(-w / eps * 8 / (9 * np.pi), rel=1e-6)
+    assert sliding.contensou_factors(0.0, 1.0, 1e-9)[1] == pytest.approx(-2 / 3, rel=1e-12)
 
 
 def test_first_order_slopes_symbolically():
     """Expanding Coulomb's law on the patch (radius 1, uniform pressure 1/pi): for v << w the element at
     (r, phi) slides along e_phi, and v changes its direction by (v . e_r) e_r / (w r), so f ~ x with slope
-    (1/pi) int int cos^2(phi) dr dphi = 1 (b = 1); for w << v the element's velocity turns by w x_1 / v, so
-    tau ~ (1/pi) int int x_1^2 r dr dphi / x = 1/(4 x), and (2/3)/(c x) = 1/(4 x) gives c = 8/3."""
+    (1/pi) int int cos^2(phi) dr dphi = 1; for w << v the element's velocity turns by w x_1 / v, so
+    tau ~ (1/pi) int int x_1^2 r dr dphi / x = 1/(4 x).  (These two slopes fix the first-order Pade approximant
+    of Zhuravlev 1998 and Kireenkov 2008, f = x/(1 + x), tau = (2/3)/(1 + 8x/3).)  The quadrature and the closed
+    form have them."""
     import sympy as sp
     r, phi = sp.symbols("r phi", positive=True)
     slope_f = sp.integrate(sp.integrate(sp.cos(phi) ** 2 / r * r, (phi, 0, 2 * sp.pi)), (r, 0, 1)) / sp.pi
     slope_t = sp.integrate(sp.integrate((r * sp.cos(phi)) ** 2 * r, (phi, 0, 2 * sp.pi)), (r, 0, 1)) / sp.pi
-    assert slope_f == 1 and slope_t == sp.Rational(1, 4) and sp.Rational(2, 3) / slope_t == sp.Rational(8, 3)
-    for x in (1e-3, 1e3):   # and the quadrature has these slopes
-        f, tau = sliding.contensou_patch_integrals(x, 1.0)
-        assert (f / x if x < 1 else tau * 4 * x) == pytest.approx(1.0, rel=1e-3)
+    assert slope_f == 1 and slope_t == sp.Rational(1, 4)
+    for x in (1e-3, 1e3):
+        for f, tau in (sliding.contensou_patch_integrals(x, 1.0), sliding.contensou_closed_form(x, 1.0)):
+            assert (f / x if x < 1 else tau * 4 * x) == pytest.approx(1.0, rel=1e-3)
 
 
 def test_zero_patch_radius_is_the_coulomb_law():
@@ -139,23 +233,6 @@ def test_started_rolling_with_strong_friction_keeps_rolling():
     assert np.hypot(*traj.sliding_velocity[:, :2].T).max() < 1e-3
 
 
-@given(st.data())
-def test_kernel_matches_vector_formulas(data):
-    top = data.draw(tops())
-    y = data.draw(euler_states(top))
-    mu = data.draw(st.floats(0.0, 1.0))
-    eps = data.draw(st.floats(1e-6, 1.0))
-    a_c = data.draw(st.floats(0.0, 0.2)) * top.R
-    v = data.draw(st.lists(st.floats(-1, 1), min_size=2, max_size=2))
-    x = np.concatenate([euler_to_vector(y), body_axis_1(*y[:3]), [0.1, -0.2], v])
-    fast, _, _ = sliding.sliding_kernel(top, mu, LAW, eps, a_c)(x)
-    ref = sliding.sliding_rhs(top, 0.0, x, mu, LAW, eps, a_c)
-    assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())
-    X = np.column_stack([x, x])
-    fast2, _, _ = sliding.sliding_kernel(top, np.array([mu, mu]), LAW, eps, a_c)(X)
-    assert np.allclose(np.array(fast2)[:, 1], fast, rtol=1e-14, atol=0)
-
-
 def test_batch_integrator_uses_the_law():
     """sliding_outcomes with the new law: the time to pi/2 agrees with simulate_sliding to 1e-3 s."""
     top = DEFAULT_TOP
@@ -185,6 +262,17 @@ def test_bad_patch_radius_rejected(radius, message):
 def test_bad_patch_integral_arguments_rejected(speed, w, message):
     with pytest.raises(ValueError, match=f"^{message}"):
         sliding.contensou_patch_integrals(speed, w)
+
+
+@pytest.mark.parametrize("speed, w, message", [(-1.0, 1.0, r"speed must be >= 0, got -1.0"),
+                                               ([1.0, -2.0], 1.0, r"speed must be >= 0, got -2.0"),
+                                               (0.0, 0.0, "the patch integrals are set-valued at speed = w = 0"),
+                                               ([1.0, 0.0], [1.0, 0.0], "the patch integrals are set-valued"),
+                                               (np.nan, 1.0, "speed must be finite"),
+                                               (1.0, [1.0, np.inf], "w must be finite")])
+def test_bad_closed_form_arguments_rejected(speed, w, message):
+    with pytest.raises(ValueError, match=f"^{message}"):
+        sliding.contensou_closed_form(speed, w)
 
 
 def test_unknown_law_names_the_new_one():

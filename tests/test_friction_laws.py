@@ -1,5 +1,6 @@
 """The friction laws of the sliding top (viscous and regularised Coulomb): the integrals, the energy balance,
-the rolling limit, the convergence of the regularisation, and the refused arguments."""
+the rolling limit, the convergence of the regularisation, and the refused arguments; the fast kernel of all
+three laws against the vector formulas."""
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
@@ -145,21 +146,26 @@ def test_zero_friction_is_the_same_for_both_laws():
     assert b.friction == "coulomb" and b.eps == sliding.COULOMB_SMOOTHING and a.friction == "viscous"
 
 
-@given(st.data())
-def test_kernel_matches_vector_formulas_for_coulomb(data):
+@pytest.mark.parametrize("law", sliding.FRICTION_LAWS)
+@given(data=st.data())
+def test_kernel_matches_vector_formulas(law, data):
+    """sliding_kernel (plain arithmetic, one state) equals sliding_rhs (numpy vectors) for every law, and the
+    same kernel on a (13, 3) array of states, one mu each, equals it column by column (the array path of the
+    Coulomb-Contensou factors against their float path)."""
     top = data.draw(tops())
     y = data.draw(euler_states(top))
     mu = data.draw(st.floats(0.0, 1.0))
     eps = data.draw(st.floats(1e-6, 1.0))
+    a_c = data.draw(st.floats(0.0, 0.2)) * top.R      # used by the Coulomb-Contensou law only
     v = data.draw(st.lists(st.floats(-1, 1), min_size=2, max_size=2))
     x = np.concatenate([euler_to_vector(y), body_axis_1(*y[:3]), [0.1, -0.2], v])
-    fast, _, _ = sliding.sliding_kernel(top, mu, "coulomb", eps)(x)
-    ref = sliding.sliding_rhs(top, 0.0, x, mu, "coulomb", eps)
+    fast, _, _ = sliding.sliding_kernel(top, mu, law, eps, a_c)(x)
+    ref = sliding.sliding_rhs(top, 0.0, x, mu, law, eps, a_c)
     assert np.allclose(fast, ref, rtol=1e-10, atol=1e-10 * np.abs(ref).max())
-    # vectorised: the same kernel on a (13, 3) array of states, one mu each
     X = np.column_stack([x, x, x])
-    fast3, _, _ = sliding.sliding_kernel(top, np.array([0.0, mu, mu]), "coulomb", eps)(X)
-    assert np.array_equal(np.array(fast3)[:, 1], np.array(fast)) and np.array_equal(np.array(fast3)[:, 2], fast)
+    fast3, _, _ = sliding.sliding_kernel(top, np.array([0.0, mu, mu]), law, eps, a_c)(X)
+    for col in (1, 2):
+        assert np.allclose(np.array(fast3)[:, col], fast, rtol=1e-14, atol=1e-14 * np.abs(ref).max())
 
 
 @pytest.mark.parametrize("friction", ["dry", "Coulomb", "", None, 3])

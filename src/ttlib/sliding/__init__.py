@@ -27,23 +27,22 @@ the (horizontal) sliding velocity, with one of three friction laws
     normal while it slides (Contensou's coupling, in the form of Leine &
     Glocker 2003).  The patch integrals give a force antiparallel to
     :math:`v_A` and a drilling torque :math:`T\hat z` about the normal; they
-    depend on the ratio of :math:`|v_A|` to :math:`w = a_c\omega_z`.  This
-    module uses a rational approximation, with the factors k and t of
-    :func:`contensou_factors`,
+    depend on the ratio :math:`x = |v_A|/|w|`, :math:`w = a_c\omega_z`, and have
+    closed forms in complete elliptic integrals (Contensou 1963; Zhuravlev
+    1998), :math:`|F_f| = \mu g_n f(x)` and :math:`|T| = \mu g_n a_c\tau(x)`
+    (:func:`contensou_closed_form`, checked against the quadrature
+    :func:`contensou_patch_integrals`).  This module uses them exactly,
+    regularised at the set-valued point :math:`v_A = \omega_z = 0` by the
+    smoothing speed ε, with the factors k and t of :func:`contensou_factors`,
 
     .. math::
 
-       F_f = -\mu g_n\, k\, v_A,\qquad T = \mu g_n a_c\, t,\qquad s = \sqrt{|v_A|^2+\varepsilon^2},
+       F_f = -\mu g_n\, k\, v_A,\qquad T = \mu g_n a_c\, t,
 
-    which has the exact limits of the integrals: Coulomb's force
-    :math:`\mu g_n` when the patch does not turn, the pure-spin torque
-    :math:`\tfrac23\mu g_n a_c`, and the exact first-order slopes
-    :math:`F_f \approx -\mu g_n v_A/|w|` for :math:`|v_A| \ll |w|` and
-    :math:`T \approx -\mu g_n a_c w/(4|v_A|)` for :math:`|w| \ll |v_A|`; between
-    them it is within 12 % (force) and 17 % (torque) of the exact integrals
-    (:func:`contensou_patch_integrals`; ``tests/test_contensou.py``).  The
-    same smoothing speed ε regularises both, and :math:`a_c = 0` is the
-    ``"coulomb"`` law exactly.
+    which give Coulomb's force :math:`\mu g_n` when the patch does not turn, the pure-spin
+    torque :math:`\tfrac23\mu g_n a_c`, and in between the exact law for
+    :math:`|v_A|, |w| \gg \varepsilon`; :math:`a_c = 0` is the ``"coulomb"``
+    law exactly.
 
 The equations are
 
@@ -80,8 +79,8 @@ while :math:`g_n \ge 0` (τ has the sign opposite to :math:`\omega_z`).
 The package, one subject per module:
 
 * :mod:`ttlib.sliding.friction_laws` — the names of the friction laws and their default constants,
-  the checks of their arguments, the Coulomb–Contensou factors and the exact patch integrals they
-  approximate;
+  the checks of their arguments, the Coulomb–Contensou factors and the patch integrals they are made
+  of (in closed form and by quadrature);
 * :mod:`ttlib.sliding.dynamics` — the equations of motion: :func:`sliding_rhs` and its fast scalar
   (and vectorised) version :func:`sliding_kernel`, with the vector form at one state that they and
   :func:`simulate_sliding` share (in the package's private ``_vector_form``);
@@ -89,11 +88,11 @@ The package, one subject per module:
 """
 from .dynamics import sliding_kernel, sliding_rhs  # noqa: F401 - the public API of ttlib.sliding
 from .friction_laws import (  # noqa: F401
-    COULOMB_SMOOTHING, FRICTION_LAWS, PATCH_RADIUS, check_friction_law, check_patch_radius, contensou_factors,
-    contensou_patch_integrals,
+    COULOMB_SMOOTHING, FRICTION_LAWS, PATCH_RADIUS, check_friction_law, check_patch_radius, contensou_closed_form,
+    contensou_factors, contensou_patch_integrals,
 )
 from .runs import SINGULAR_MARGIN, SlidingTrajectory, simulate_sliding  # noqa: F401
 
 __all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding", "FRICTION_LAWS",
            "COULOMB_SMOOTHING", "PATCH_RADIUS", "check_friction_law", "check_patch_radius",
-           "contensou_factors", "contensou_patch_integrals"]
+           "contensou_closed_form", "contensou_factors", "contensou_patch_integrals"]

@@ -1,15 +1,16 @@
 r"""The friction laws of the sliding top: their names, the checks of their arguments, the Coulomb–Contensou factors.
 
 The three laws are described in the docstring of :mod:`ttlib.sliding`.  This module holds their names and
-default constants, the checks of a law's name, its smoothing speed and the patch radius, the rational
-approximation of the Coulomb–Contensou force and torque, and the exact patch integrals it approximates
-(by quadrature).
+default constants, the checks of a law's name, its smoothing speed and the patch radius, the Coulomb–Contensou
+force and torque (:func:`contensou_factors`, regularised at the sticking point), and the integrals of Coulomb's
+law over the turning patch they are made of, in closed form (complete elliptic integrals,
+:func:`contensou_closed_form`) and by quadrature (:func:`contensou_patch_integrals`, the independent check).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from ..validation import check_real
+from ..validation import check_finite, check_real
 
 #: the friction laws of :func:`simulate_sliding` (see the module docstring)
 FRICTION_LAWS = ("viscous", "coulomb", "coulomb-contensou")
@@ -95,40 +96,107 @@ def check_patch_radius(patch_radius: object) -> float:
     return radius
 
 
+#: below this parameter m the patch functions are summed as Taylor series (their closed forms cancel there)
+_SERIES_BELOW = 0.05
+#: terms of the Taylor series (the first left off is below 1e-15 of the sum for m < _SERIES_BELOW)
+_SERIES_TERMS = 10
+
+
+def _hypergeometric_taylor(a: float, b: float, c: float) -> tuple[float, ...]:
+    """The first :data:`_SERIES_TERMS` Taylor coefficients of 2F1(a, b; c; m), highest first."""
+    coeffs = [1.0]
+    for n in range(_SERIES_TERMS - 1):
+        coeffs.append(coeffs[-1] * (a + n) * (b + n) / ((c + n) * (n + 1)))
+    return tuple(coeffs[::-1])
+
+
+#: g(m) = 2F1(-1/2, 1/2; 2; m) and h(m) = 2F1(1/2, 1/2; 3; m) / 4 near m = 0 (see :func:`_patch_functions`)
+_G_TAYLOR = _hypergeometric_taylor(-0.5, 0.5, 2.0)
+_H_TAYLOR = tuple(c / 4.0 for c in _hypergeometric_taylor(0.5, 0.5, 3.0))
+
+
+def _horner(coeffs: tuple[float, ...], m):
+    """The polynomial with the coefficients ``coeffs`` (highest first) at m: plain arithmetic, floats or arrays."""
+    acc = 0.0
+    for c in coeffs:
+        acc = acc * m + c
+    return acc
+
+
+def _where(scalar: bool, cond, a, b):
+    """``numpy.where`` for arrays, a plain conditional for scalars (the fast path of the scalar kernel)."""
+    return (a if cond else b) if scalar else np.where(cond, a, b)
+
+
+def _patch_functions(s, W, torque: bool):
+    r"""The exact patch functions of the ratio :math:`x = s/W` (:math:`s, W \ge 0`, not both 0).
+
+    With :math:`q = \min(s, W)/\max(s, W)`, :math:`m = q^2` and the complete
+    elliptic integrals :math:`K(m)`, :math:`E(m)`, returns :math:`g(m)` (if not
+    ``torque``), so that :math:`f = g` for :math:`x \ge 1` and :math:`f = x g`
+    for :math:`x < 1`, or :math:`\tau` (if ``torque``); see
+    :func:`contensou_closed_form` for the formulas.  Written with
+    :math:`B = (E - (1-m)K)/m` and :math:`(1-m)D = (1-m)(K - E)/m`, which stay
+    finite at :math:`m = 1`, and with the Taylor series of g and h below
+    :math:`m = 0.05`, where the closed forms lose digits by cancellation.
+    Python (or numpy) floats in, float out; arrays in, array out.
+    """
+    from scipy.special import ellipe, ellipkm1
+
+    scalar = isinstance(s, float) and isinstance(W, float)
+    hi, lo = (max(s, W), min(s, W)) if scalar else (np.maximum(s, W), np.minimum(s, W))
+    q = lo / hi
+    m = q * q
+    p = (hi - lo) * (hi + lo) / (hi * hi)       # 1 - m, without the rounding of 1 - q^2 near x = 1
+    tiny = np.finfo(float).tiny                 # (1 - m) K(m) is 0 at m = 1, where K is infinite
+    E, pK = (float(ellipe(m)), p * float(ellipkm1(max(p, tiny)))) if scalar else \
+        (ellipe(m), p * ellipkm1(np.maximum(p, tiny)))
+    small = m < _SERIES_BELOW
+    ms = _where(scalar, small, _SERIES_BELOW, m)   # the closed forms are used for m >= _SERIES_BELOW only
+    B, pD = (E - pK) / ms, (pK - p * E) / ms
+    if not torque:
+        return _where(scalar, small, _horner(_G_TAYLOR, m), (2.0 * B + pD) * (4.0 / (3.0 * np.pi)))
+    h = _where(scalar, small, _horner(_H_TAYLOR, m), (pD + (3.0 * m - 1.0) * B) / ms * (4.0 / (9.0 * np.pi)))
+    inside = ((4.0 - 2.0 * m) * E - pK) * (4.0 / (9.0 * np.pi))
+    return _where(scalar, s >= W, q * h, inside)
+
+
+def _plain(*values):
+    """The values as Python floats if they are scalars (0-d), else unchanged: float in, float out."""
+    return tuple(float(v) for v in values) if np.ndim(values[0]) == 0 else values
+
+
 def contensou_factors(speed2, w, eps):
-    r"""The regularised Coulomb–Contensou force and torque per unit μ g_n.
+    r"""The regularised Coulomb–Contensou force and torque per unit μ g_n (the exact patch integrals).
 
     With :math:`s = \sqrt{|v_A|^2+\varepsilon^2}`, :math:`w = a_c\omega_z`,
-    :math:`W = \sqrt{w^2+\varepsilon^2}-\varepsilon` and
-    :math:`W_\varepsilon = \sqrt{w^2+\varepsilon^2}`, returns :math:`k` and
-    :math:`t` such that the friction force is :math:`F_f = -\mu g_n k\, v_A`
-    and the drilling torque is :math:`T = \mu g_n a_c t`:
+    :math:`W_\varepsilon = \sqrt{w^2+\varepsilon^2}` and
+    :math:`W = W_\varepsilon - \varepsilon`, returns :math:`k` and :math:`t` such
+    that the friction force is :math:`F_f = -\mu g_n k\, v_A` and the drilling
+    torque is :math:`T = \mu g_n a_c t`:
 
     .. math::
 
-       k = \frac{W + 2s}{W^2 + sW + 2s^2},\qquad
-       t = -\frac{w\,(\tfrac23 W_\varepsilon + \tfrac23 s)}
-                 {W_\varepsilon^2 + sW_\varepsilon + \tfrac83 s^2}.
+       k = \frac{f(s/W)}{s},\qquad
+       t = -\frac{w}{W_\varepsilon}\,\tau(s/W_\varepsilon),
 
-    A rational approximation of the integrals of Coulomb's law over a
-    circular patch of uniform pressure (:func:`contensou_patch_integrals`,
-    Leine & Glocker 2003).  In the ratio :math:`x = |v_A|/|w|` it reads
-    :math:`k|v_A| = x(1+2x)/(1+x+2x^2)` and
-    :math:`|t| = (\tfrac23 + \tfrac23 x)/(1 + x + \tfrac83 x^2)`, built to have
-    the limits of the exact integrals, found by expanding their integrand:
-    :math:`|F_f| \to \mu g_n` and :math:`|F_f| \approx \mu g_n x` (as x → ∞,
-    resp. 0; no 1/x term at large x), :math:`|T| \to \tfrac23\mu g_n a_c` with no
-    linear term in x, and :math:`|T| \approx \mu g_n a_c/(4x)` as x → ∞; the
-    two free coefficients (2 and 2/3) minimise the largest relative error,
-    which is below 12 % for the force and 17 % for the torque over
-    :math:`10^{-3} \le x \le 10^3` (``tests/test_contensou.py``).  The
-    first-order Padé approximant of the same integrals (Zhuravlev 1998;
-    Kireenkov 2008), :math:`|F_f| = \mu g_n\, x/(x + 1)` and
-    :math:`|T| = \tfrac23\mu g_n a_c/(1 + \tfrac83 x)`, has the same two
-    slopes and no fitted coefficient, but errs by up to 41 % (force) and
-    49 % (torque) over that range.  With
-    :math:`a_c = 0` (w = 0), :math:`k = 1/s`: Coulomb's regularised law
-    exactly.  Plain arithmetic: works on floats and on arrays alike.
+    where :math:`f(x)` and :math:`\tau(x)` are the exact integrals of Coulomb's
+    law over a circular patch of uniform pressure that slides with speed
+    :math:`x\,|a_c\omega_z|` (:func:`contensou_closed_form`, in complete
+    elliptic integrals).  For :math:`|v_A|, |w| \gg \varepsilon` this is the
+    exact Coulomb–Contensou law, :math:`|F_f| = \mu g_n f(|v_A|/|w|)` and
+    :math:`|T| = \mu g_n a_c \tau(|v_A|/|w|)`.  The law is set-valued at
+    :math:`v_A = \omega_z = 0` (a sticking patch); the smoothing speed ε
+    replaces that point by a Lipschitz law, as in the ``"coulomb"`` law: near
+    :math:`v_A = 0` the force is viscous with coefficient of order
+    :math:`\mu g_n/\max(\varepsilon, |w|)` and near :math:`w = 0` the torque is
+    :math:`\propto w`.  The force uses :math:`W` (0 at :math:`w = 0`) so that
+    :math:`a_c = 0` gives :math:`k = f(\infty)/s = 1/s`, Coulomb's regularised
+    law exactly; the torque uses :math:`W_\varepsilon`, so that a pure spin
+    :math:`|w| \gg \varepsilon` feels :math:`|t| = \tau(\varepsilon/|w|) \to 2/3`.
+    The force is :math:`\le \mu g_n`, the torque :math:`\le \tfrac23\mu g_n a_c`,
+    and both dissipate energy.  Works on floats and on arrays alike (scipy's
+    elliptic integrals are ufuncs).
 
     Parameters
     ----------
@@ -148,7 +216,8 @@ def contensou_factors(speed2, w, eps):
 
     See Also
     --------
-    contensou_patch_integrals : The exact integrals it approximates.
+    contensou_closed_form : The exact integrals f and τ.
+    contensou_patch_integrals : The same integrals by quadrature.
 
     Examples
     --------
@@ -159,15 +228,107 @@ def contensou_factors(speed2, w, eps):
     >>> round(k * 0.1, 9), t
     (1.0, -0.0)
     >>> k, t = contensou_factors(0.0, 0.1, 1e-9)
-    >>> round(float(t), 6)
+    >>> round(t, 6)
     -0.666667
+
+    Sliding as fast as the rim of the patch turns (x = 1), the force is
+    :math:`8/(3\pi)` and the torque :math:`8/(9\pi)` of their maxima:
+
+    >>> k, t = contensou_factors(0.1**2, 0.1, 1e-12)
+    >>> round(k * 0.1 * 3 * np.pi / 8, 9), round(-t * 9 * np.pi / 8, 9)
+    (1.0, 1.0)
     """
     s = (speed2 + eps * eps) ** 0.5
     we = (w * w + eps * eps) ** 0.5
     W = we - eps
-    k = (W + 2.0 * s) / (W * W + s * W + 2.0 * s * s)
-    t = -w * (2.0 / 3.0) * (we + s) / (we * we + s * we + (8.0 / 3.0) * s * s)
-    return k, t
+    k = _patch_functions(s, W, torque=False) / np.maximum(s, W)
+    t = -w / we * _patch_functions(s, we, torque=True)
+    return _plain(k, t)
+
+
+def contensou_closed_form(speed, w):
+    r"""Coulomb's law integrated over a turning circular patch of uniform pressure, in closed form.
+
+    The integrals f and τ of :func:`contensou_patch_integrals` (force in units
+    of :math:`\mu g_n`, torque in units of :math:`\mu g_n a_c`) depend on
+    :math:`x = v/|w|` only.  With :math:`K(m)`, :math:`E(m)` the complete
+    elliptic integrals of parameter m (scipy's convention):
+
+    .. math::
+
+       x \le 1 &:\quad f = \frac{4}{3\pi x}\big[(1+x^2)E(x^2) - (1-x^2)K(x^2)\big],\quad
+                 \tau = \frac{4}{9\pi}\big[(4-2x^2)E(x^2) - (1-x^2)K(x^2)\big],
+
+       x \ge 1 &:\quad f = \frac{4x^2}{3\pi}\big[(1+x^{-2})E(x^{-2}) - (1-x^{-2})K(x^{-2})\big],
+
+       &\quad\ \tau = \frac{4x^3}{9\pi}\big[(4x^{-2}-2)E(x^{-2}) + (1-x^{-2})(2-3x^{-2})K(x^{-2})\big].
+
+    Derivation: the element at ρ slides with :math:`\omega_z\hat z\times(\rho - P)`,
+    P the instantaneous centre at distance :math:`x a_c` from the centre, so
+    with :math:`\Phi(P) = \int_{\rm patch}|\rho - P|\,dA` (patch radius 1) the
+    force is :math:`f = \Phi'(x)/\pi` and the torque
+    :math:`\tau = (\Phi - x\Phi')/\pi`.  The angular integral is
+    :math:`\int_0^{2\pi}|\rho - P|\,d\phi = 4a[2E(b^2/a^2) - (1-b^2/a^2)K(b^2/a^2)]`
+    (a, b the larger and smaller of ρ and x), and the radial one gives
+    :math:`\Phi = \tfrac49[(7 + x^2)E(x^2) - 4(1-x^2)K(x^2)]` for x ≤ 1 and
+    :math:`\Phi = \tfrac49 x^3[(1+7x^{-2})E(x^{-2}) - (1-x^{-2})(1+3x^{-2})K(x^{-2})]`
+    for x ≥ 1 (found by fitting this form to 30-digit quadrature, checked
+    against :func:`contensou_patch_integrals` to 1e-10 in ``tests/test_contensou.py``).
+    Contensou (1963) and Zhuravlev (1998) give these integrals in elliptic
+    integrals; the forms here are derived as above and checked independently.
+    Both f and τ are continuous at x = 1 (:math:`f = 8/3\pi`,
+    :math:`\tau = 8/9\pi`); their limits: :math:`f = x - x^3/8 + \dots`,
+    :math:`\tau = \tfrac23 - x^2/2 + \dots` as x → 0 and
+    :math:`f = 1 - 1/(8x^2) + \dots`, :math:`\tau = 1/(4x) + \dots` as x → ∞.
+    For x ≥ 1, :math:`f = {}_2F_1(-\tfrac12,\tfrac12;2;x^{-2})` and
+    :math:`\tau = {}_2F_1(\tfrac12,\tfrac12;3;x^{-2})/(4x)`, and for x ≤ 1,
+    :math:`f = x\,{}_2F_1(-\tfrac12,\tfrac12;2;x^2)`; their Taylor series are
+    used where the closed forms cancel.
+
+    Parameters
+    ----------
+    speed : float or array_like
+        Sliding speed :math:`v \ge 0` [m/s].
+    w : float or array_like
+        :math:`a_c\omega_z` [m/s] (broadcast against ``speed``).
+
+    Returns
+    -------
+    f, tau : float or ndarray
+        :math:`0 \le f \le 1`, :math:`0 \le \tau \le 2/3` (magnitudes).
+
+    Raises
+    ------
+    ValueError
+        If any ``speed`` is negative, any value is not finite, or
+        ``speed = w = 0`` anywhere (the set-valued sticking case).
+
+    See Also
+    --------
+    contensou_patch_integrals : The same integrals by quadrature.
+
+    Examples
+    --------
+    >>> f, tau = contensou_closed_form(1.0, 1.0)
+    >>> round(f * 3 * np.pi / 8, 12), round(tau * 9 * np.pi / 8, 12)
+    (1.0, 1.0)
+    >>> f, tau = contensou_closed_form([0.0, 1e3], 1.0)
+    >>> f.round(6).tolist(), tau.round(6).tolist()
+    ([0.0, 1.0], [0.666667, 0.00025])
+    >>> contensou_closed_form(0.0, 0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: the patch integrals are set-valued at speed = w = 0
+    """
+    speed, w = check_finite("speed", speed), check_finite("w", w)
+    if np.any(speed < 0.0):
+        raise ValueError(f"speed must be >= 0, got {float(speed.min())!r}")
+    speed, W = np.broadcast_arrays(speed, np.abs(w))
+    if np.any((speed == 0.0) & (W == 0.0)):
+        raise ValueError("the patch integrals are set-valued at speed = w = 0")
+    f = _patch_functions(speed, W, torque=False) * np.minimum(1.0, np.divide(speed, W, out=np.ones_like(speed),
+                                                                             where=W > 0.0))
+    return _plain(f, _patch_functions(speed, W, torque=True))
 
 
 def contensou_patch_integrals(speed: float, w: float) -> tuple[float, float]:
@@ -232,15 +393,15 @@ def contensou_patch_integrals(speed: float, w: float) -> tuple[float, float]:
     def inner(r, which):
         def g(phi):
             sn = np.sin(phi)
-            n = np.sqrt(speed * speed + w * w * r * r - 2.0 * speed * w * r * sn)
+            n = np.hypot(speed - w * r * sn, w * r * np.cos(phi))   # |velocity| by its components, no cancellation
             if n == 0.0:
                 return 0.0
             num = (speed - w * r * sn) if which == 0 else (w * r * r - speed * r * sn)
             return num / n
         # the integrand has a kink where the element is at rest (w r = v, phi = pi/2)
-        return quad(g, -np.pi / 2, 3 * np.pi / 2, points=[np.pi / 2], limit=200, epsabs=1e-12)[0] * r
+        return quad(g, -np.pi / 2, 3 * np.pi / 2, points=[np.pi / 2], limit=200, epsabs=1e-12, epsrel=1e-12)[0] * r
 
     kink = [speed / abs(w)] if w != 0.0 and 0.0 < speed / abs(w) < 1.0 else None
-    f = quad(inner, 0.0, 1.0, args=(0,), points=kink, limit=200, epsabs=1e-11)[0] / np.pi
-    tau = quad(inner, 0.0, 1.0, args=(1,), points=kink, limit=200, epsabs=1e-11)[0] / np.pi
+    f = quad(inner, 0.0, 1.0, args=(0,), points=kink, limit=200, epsabs=1e-11, epsrel=1e-11)[0] / np.pi
+    tau = quad(inner, 0.0, 1.0, args=(1,), points=kink, limit=200, epsabs=1e-11, epsrel=1e-11)[0] / np.pi
     return float(f), float(tau)
