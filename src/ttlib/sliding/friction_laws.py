@@ -256,12 +256,13 @@ def contensou_closed_form(speed, w):
 
     .. math::
 
-       x \le 1 &:\quad f = \frac{4}{3\pi x}\big[(1+x^2)E(x^2) - (1-x^2)K(x^2)\big],\quad
-                 \tau = \frac{4}{9\pi}\big[(4-2x^2)E(x^2) - (1-x^2)K(x^2)\big],
+       x \le 1 &:\quad f = \frac{4}{3\pi x}\big[(1+x^2)E(x^2) - (1-x^2)K(x^2)\big],
 
-       x \ge 1 &:\quad f = \frac{4x^2}{3\pi}\big[(1+x^{-2})E(x^{-2}) - (1-x^{-2})K(x^{-2})\big],
+       &\quad\ \tau = \frac{4}{9\pi}\big[(4-2x^2)E(x^2) - (1-x^2)K(x^2)\big],
 
-       &\quad\ \tau = \frac{4x^3}{9\pi}\big[(4x^{-2}-2)E(x^{-2}) + (1-x^{-2})(2-3x^{-2})K(x^{-2})\big].
+       x \ge 1 &:\quad f = \frac{4}{3\pi}\big[(x^2+1)E(x^{-2}) - (x^2-1)K(x^{-2})\big],
+
+       &\quad\ \tau = \frac{4}{9\pi x}\big[x^2(4-2x^2)E(x^{-2}) + (x^2-1)(2x^2-3)K(x^{-2})\big].
 
     Derivation: the element at ρ slides with :math:`\omega_z\hat z\times(\rho - P)`,
     P the instantaneous centre at distance :math:`x a_c` from the centre, so
