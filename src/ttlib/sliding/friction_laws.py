@@ -9,6 +9,7 @@ law over the turning patch they are made of, in closed form (complete elliptic i
 from __future__ import annotations
 
 import numpy as np
+from scipy.special import ellipe, ellipkm1
 
 from ..validation import check_finite, check_real
 
@@ -98,6 +99,8 @@ def check_patch_radius(patch_radius: object) -> float:
 
 #: below this parameter m the patch functions are summed as Taylor series (their closed forms cancel there)
 _SERIES_BELOW = 0.05
+#: the smallest positive float: (1 - m) K(m) is evaluated as p K(max(p, _TINY)), 0 at p = 1 - m = 0
+_TINY = float(np.finfo(float).tiny)
 #: terms of the Taylor series (the first left off is below 1e-15 of the sum for m < _SERIES_BELOW)
 _SERIES_TERMS = 10
 
@@ -141,14 +144,12 @@ def _patch_functions(s, W, torque: bool):
     :math:`m = 0.05`, where the closed forms lose digits by cancellation.
     Python (or numpy) floats in, float out; arrays in, array out.
     """
-    from scipy.special import ellipe, ellipkm1
-
     scalar = isinstance(s, float) and isinstance(W, float)
     hi, lo = (max(s, W), min(s, W)) if scalar else (np.maximum(s, W), np.minimum(s, W))
     q = lo / hi
     m = q * q
     p = (hi - lo) * (hi + lo) / (hi * hi)       # 1 - m, without the rounding of 1 - q^2 near x = 1
-    tiny = np.finfo(float).tiny                 # (1 - m) K(m) is 0 at m = 1, where K is infinite
+    tiny = _TINY                                # (1 - m) K(m) is 0 at m = 1, where K is infinite
     E, pK = (float(ellipe(m)), p * float(ellipkm1(max(p, tiny)))) if scalar else \
         (ellipe(m), p * ellipkm1(np.maximum(p, tiny)))
     small = m < _SERIES_BELOW
@@ -241,9 +242,8 @@ def contensou_factors(speed2, w, eps):
     s = (speed2 + eps * eps) ** 0.5
     we = (w * w + eps * eps) ** 0.5
     W = we - eps
-    k = _patch_functions(s, W, torque=False) / np.maximum(s, W)
-    t = -w / we * _patch_functions(s, we, torque=True)
-    return _plain(k, t)
+    hi = max(s, W) if isinstance(s, float) and isinstance(W, float) else np.maximum(s, W)
+    return _patch_functions(s, W, torque=False) / hi, -w / we * _patch_functions(s, we, torque=True)
 
 
 def contensou_closed_form(speed, w):
