@@ -149,9 +149,8 @@ def _patch_functions(s, W, torque: bool):
     q = lo / hi
     m = q * q
     p = (hi - lo) * (hi + lo) / (hi * hi)       # 1 - m, without the rounding of 1 - q^2 near x = 1
-    tiny = _TINY                                # (1 - m) K(m) is 0 at m = 1, where K is infinite
-    E, pK = (float(ellipe(m)), p * float(ellipkm1(max(p, tiny)))) if scalar else \
-        (ellipe(m), p * ellipkm1(np.maximum(p, tiny)))
+    E, pK = (float(ellipe(m)), p * float(ellipkm1(max(p, _TINY)))) if scalar else \
+        (ellipe(m), p * ellipkm1(np.maximum(p, _TINY)))   # pK = (1 - m) K(m), 0 at m = 1 where K is infinite
     small = m < _SERIES_BELOW
     ms = _where(scalar, small, _SERIES_BELOW, m)   # the closed forms are used for m >= _SERIES_BELOW only
     B, pD = (E - pK) / ms, (pK - p * E) / ms
