@@ -195,7 +195,9 @@ def test_lambda_follows_the_drilling_torque_and_energy_never_increases(data):
     rate = traj.drilling_torque * (1 - top.alpha * np.cos(traj.theta))
     change = cumulative_simpson(rate, x=traj.t, initial=0.0)
     # to 1e-4 of the change (the error of Simpson's rule on 2001 samples; a wrong law would miss by O(1))
-    tol = 1e-4 * np.abs(change).max() + 1e-12 * abs(traj.lam[0])
+    # plus the integration's error floor on the scale of the angular momentum (lambda itself may be ~0)
+    scale_L = max(abs(traj.lam[0]), top.I3 * np.abs(traj.omega).max(), top.I3 * w0)
+    tol = 1e-4 * np.abs(change).max() + 1e-12 * scale_L
     assert np.abs(traj.lam - traj.lam[0] - change).max() <= tol
     assert np.diff(traj.E).max() <= 1e-11 * traj.E[0]
     power = np.sum(traj.force * traj.sliding_velocity, axis=1) + traj.drilling_torque * traj.omega[:, 2]
