@@ -139,3 +139,18 @@ def test_bad_initial_state_rejected():
         simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0, np.inf], [0, 1])
     with pytest.raises(ValueError, match=r"^rtol must be a positive number"):
         simulation.simulate(DEFAULT_TOP, [0.5, 0, 0, 0, 0, 1.0], [0, 1], rtol=-1)
+
+
+def test_first_crossing_against_a_closed_form_and_its_errors():
+    """sin(t) reaches 1/2 at pi/6: the linear interpolation between samples 1e-3 apart errs by O(1e-7)."""
+    from ttlib.simulation import first_crossing
+    t = np.linspace(0.0, 1.0, 1001)
+    assert abs(first_crossing(t, np.sin(t), 0.5) - np.pi / 6) < 1e-6
+    assert first_crossing(t, np.sin(t), 2.0) is None
+    assert first_crossing(t, np.sin(t) + 1.0, 0.5) == 0.0
+    with pytest.raises(ValueError, match=r"^t and y must be 1-D arrays of one length >= 1"):
+        first_crossing(t, t[:-1], 0.5)
+    with pytest.raises(ValueError, match=r"^t and y must be finite"):
+        first_crossing([0.0, np.nan], [0.0, 1.0], 0.5)
+    with pytest.raises(ValueError, match=r"^t must be strictly increasing"):
+        first_crossing([0.0, 0.0], [0.0, 1.0], 0.5)

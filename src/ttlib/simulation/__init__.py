@@ -25,7 +25,7 @@ from .rolling import axis_turning_times, simulate  # noqa: F401
 from .solver import (  # noqa: F401
     ATOL, MAX_STEPS, RTOL, check_steps, check_times, expected_steps, sample_path, solve,
 )
-from .trajectory import Trajectory  # noqa: F401
+from .trajectory import Trajectory, first_crossing  # noqa: F401
 
-__all__ = ["Trajectory", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve",
+__all__ = ["Trajectory", "first_crossing", "EulerSolution", "simulate", "simulate_euler", "axis_turning_times", "check_times", "solve",
            "sample_path", "expected_steps", "check_steps", "MAX_STEPS"]

@@ -6,7 +6,57 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["Trajectory"]
+__all__ = ["Trajectory", "first_crossing"]
+
+
+def first_crossing(t: NDArray, y: NDArray, level: float) -> float | None:
+    r"""The first time a sampled quantity reaches a level from below, interpolated linearly.
+
+    With i the first sample where :math:`y_i \ge` ``level``, the time is
+    :math:`t_{i-1} + (\mathrm{level} - y_{i-1})(t_i - t_{i-1})/(y_i - y_{i-1})` (``t[0]`` if ``y[0]``
+    already reaches it).
+
+    Parameters
+    ----------
+    t : array_like, shape (N,)
+        Increasing times [s].
+    y : array_like, shape (N,)
+        The quantity at those times, finite.
+    level : float
+        The level, in the units of ``y``.
+
+    Returns
+    -------
+    float or None
+        The time [s], or ``None`` if ``y`` never reaches ``level``.
+
+    Raises
+    ------
+    ValueError
+        If ``t`` and ``y`` are not 1-D of one length of at least 1, or are not finite, or ``t`` is not
+        increasing.
+
+    Examples
+    --------
+    >>> first_crossing([0.0, 1.0, 2.0], [0.0, 1.0, 3.0], 2.0)
+    1.5
+    >>> first_crossing([0.0, 1.0], [0.0, 1.0], 2.0) is None
+    True
+    """
+    t, y = np.asarray(t, dtype=float), np.asarray(y, dtype=float)
+    if t.ndim != 1 or t.shape != y.shape or t.size < 1:
+        raise ValueError(f"t and y must be 1-D arrays of one length >= 1, got shapes {t.shape} and {y.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(y))):
+        raise ValueError("t and y must be finite")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("t must be strictly increasing")
+    above = np.flatnonzero(y >= level)
+    if above.size == 0:
+        return None
+    i = int(above[0])
+    if i == 0:
+        return float(t[0])
+    return float(t[i - 1] + (level - y[i - 1]) * (t[i] - t[i - 1]) / (y[i] - y[i - 1]))
 
 
 @dataclass(frozen=True)
