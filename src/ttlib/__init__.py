@@ -11,7 +11,7 @@ kinematics  frames, Euler angles and conversions between states
 equations   vector and coordinate equations of the rolling top, contact force
 integrals   Routh's D, Jellett's lambda, the energy E
 simulation  rolling trajectories (:func:`simulate`, :class:`Trajectory`) (a package)
-sliding     the rolling and sliding top with friction (viscous, regularised Coulomb or Coulomb-Contensou) (a package)
+sliding     the rolling and sliding top with friction (viscous, Coulomb regularised or with stick and slip, Coulomb-Contensou) (a package)
 validation  the argument checks (finite, z, pole, sign, mu, angle), written once
 potential   the effective potential: g, V, its coefficients and N form, dV/dtheta, h, d2V/dz2 (a package)
 separation  quadratures of the separation equation: turning points, periods, motion (a package)

@@ -168,8 +168,8 @@ def cone_excess(F: Sequence, mu) -> NDArray:
 
     Parameters
     ----------
-    F : sequence of 3 floats or arrays
-        The contact force :math:`(F_x, F_y, F_z)` [N].
+    F : tuple
+        The contact force :math:`(F_x, F_y, F_z)` [N]: three floats, or three arrays of one shape.
     mu : float or ndarray
         Coulomb's coefficient [-].
 
@@ -197,8 +197,8 @@ def slip_start(top: "TippeTop", x: NDArray, F: Sequence) -> NDArray:
         The top's parameters.
     x : ndarray, shape (13,) or (13, n), or (8, ...) with ``v_xy`` in the last two rows
         The state (its ``v_xy`` rows are replaced).
-    F : sequence of 3 floats or arrays
-        The rolling force at ``x`` [N].
+    F : tuple
+        The rolling force at ``x`` [N]: three floats, or three arrays of one shape.
 
     Returns
     -------
