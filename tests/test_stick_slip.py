@@ -4,6 +4,7 @@ law converges to it as eps -> 0."""
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
+from scipy.integrate import cumulative_simpson
 
 from ttlib import DEFAULT_TOP, simulation, sliding
 from ttlib.equations import contact_force, vector_rhs
@@ -135,3 +136,24 @@ def test_too_many_switches_raise():
     with pytest.raises(RuntimeError, match=r"^the run switched between stick and slip more than "
                                            r"max_switches = 2 times"):
         run_stick_slip(DEFAULT_TOP, x0, np.linspace(0.0, 1.0, 3), 0.028, 1e-10, 1e-12, np.inf, max_switches=2)
+
+
+def test_energy_balance_through_the_switches():
+    """E(t) - E(0) is the work of the contact force, the integral of F . v_A (Simpson, 20001 samples over
+    0.5 s, zero while it sticks), plus the restarts of the slips, each at most 2 delta m |v|: to 1e-6 of
+    the energy lost plus that bound times the number of switches (and within 2 % of the energy lost)."""
+    top = DEFAULT_TOP
+    t = np.linspace(0.0, 0.5, 20001)
+    run = sliding.simulate_sliding(top, Y0, t, 0.028, "coulomb", eps=0.0)
+    assert run.t.size == t.size and len(run.switch_times) > 10
+    power = np.sum(run.force * run.sliding_velocity, axis=1)
+    assert np.all(power <= 1e-12 * np.abs(power).max())       # rounding while it sticks
+    work = cumulative_simpson(power, x=t, initial=0.0)
+    lost = run.E[0] - run.E[-1]
+    assert lost > 1e-4 * run.E[0]
+    jumps = len(run.switch_times) * 2 * SLIP_FLOOR * top.m * np.abs(run.com_velocity).max()
+    residual = np.abs(run.E - run.E[0] - work).max()
+    assert residual < 1e-6 * lost + jumps
+    # in this marginal run (mu just below the need, a switch every 25 ms) the restarts stay within 2 % of the
+    # energy that friction dissipates
+    assert residual < 0.02 * lost
