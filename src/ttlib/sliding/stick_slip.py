@@ -23,7 +23,8 @@ located step end in the batch integrator of :mod:`ttlib.inversion_map`):
   keeps the direction of the force that rolling needed, and the friction opposes the slip), with the
   speed :math:`2\times` :data:`SLIP_FLOOR`: a jump of the centre of mass's velocity of
   :math:`2\times10^{-6}` m/s, which changes the energy by at most :math:`2\times10^{-6}\,m|v_{CM}|`
-  per switch.
+  per switch (in a run that switches every 25 ms, less than 1 % of the energy friction dissipates:
+  ``tests/test_stick_slip.py::test_energy_balance_through_the_switches``).
 
 :func:`stick_kernel` is the rolling right-hand side on the 13-component state of
 :func:`ttlib.sliding.sliding_rhs`, with the contact force; :func:`cone_excess` is the switching
