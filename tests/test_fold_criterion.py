@@ -243,3 +243,126 @@ def test_errors():
         FC.fold_gamma_margin(2.0, 0.3, 0.0)
     with pytest.raises(ValueError, match=r"z must lie in \(-1, 1\)"):
         FC.fold_gamma_margin(0.3, 0.4, -1.0)
+
+
+# --- the certificate of the fold-margin inequality (ttlib.atlas.fold_certificate) -------------------
+
+from ttlib.atlas import fold_certificate as FCert  # noqa: E402
+
+
+def test_margin_polynomials_are_the_criterion_cleared_of_denominators():
+    """Re-derived in sympy from the closed forms: 4Y - X^2 = (1 - z^2) Q; Q (L eE)^2 = R = (1 + z) S at
+    gamma = n/e; e K = (1 + alpha + k)^3; R_inf is Q (L(1+k-z^2))^2 at the gamma -> oo limit of w;
+    TX = X L eE; and n/e is fold_gamma."""
+    (z, a, k, g), _, c = FC.sector_forms_symbolic()
+    p = FCert.margin_polynomials()
+    assert p["symbols"] == (z, a, k)
+    n, e = p["n"], p["e"]
+    w = c["w"]
+    Q = 4 - 4 * w * (1 - 2 * a * z + z**2) - (1 - z**2) * (a - z) ** 2 * w**2
+    assert sp.simplify(4 * c["Y"] - c["X"] ** 2 - (1 - z**2) * Q) == 0
+    gf = {g: n / e}
+    assert sp.simplify(e * c["K"].subs(gf) - (1 + a + k) ** 3) == 0
+    assert sp.simplify(Q.subs(gf) * (c["L"] * e * c["E"].subs(gf)) ** 2 - p["R"]) == 0
+    assert sp.expand(p["R"] - (1 + z) * p["S"]) == 0
+    assert sp.simplify(c["X"].subs(gf) * c["L"] * e * c["E"].subs(gf) - p["TX"]) == 0
+    w_inf = sp.limit(w, g, sp.oo)
+    assert sp.simplify(w_inf - (1 + k) / (c["L"] * (1 + k - z**2))) == 0
+    assert sp.simplify(Q.subs(w, w_inf) * (c["L"] * (1 + k - z**2)) ** 2 - p["R_inf"]) == 0
+    f = sp.lambdify((a, k), n / e)
+    for al, kk in [(0.3, 0.4), (2.0, 1.5), (0.01, 0.02)]:
+        assert np.isclose(f(al, kk), float(A.fold_gamma(al, kk)), rtol=1e-13)
+
+
+@pytest.mark.parametrize("case", FCert.CERTIFICATE_CASES, ids=lambda c: c.name)
+def test_certificate_coefficients_are_non_negative_and_the_substitution_is_exact(case):
+    """Every coefficient of the numerator is a non-negative integer, the denominator is a positive
+    constant times powers of linear forms with positive coefficients, and numerator/denominator equals the case's polynomial
+    at random points of the orthant (exact rationals), mapped to the case's domain."""
+    num, den = FCert.positivity_certificate(case.name)
+    assert all(cf.is_integer and cf >= 0 for cf in num.coeffs())
+    gens = num.gens
+    const, factors = sp.factor_list(den)
+    assert const > 0 and all(sp.Poly(f, *gens).total_degree() == 1
+                             and min(sp.Poly(f, *gens).coeffs()) > 0 and len(sp.Poly(f, *gens).coeffs()) == 2 for f, _ in factors)
+    p = FCert.margin_polynomials()
+    z, a, k = p["symbols"]
+    rng = np.random.default_rng(7)
+    for _ in range(5):
+        vals = {v: sp.Rational(int(rng.integers(0, 400)), int(rng.integers(1, 60))) for v in gens}
+        loc = {str(v): vals[v] for v in gens}
+        subs = dict(case.substitution)            # applied z, k, alpha: evaluate alpha first
+        al = sp.sympify(subs["alpha"], locals=loc)
+        kk = sp.sympify(subs["k"], locals={**loc, "alpha": al}) if "k" in subs else loc["k"]
+        zz = sp.sympify(subs["z"], locals={**loc, "alpha": al})
+        point = {z: zz, a: al, k: kk}
+        assert -1 <= zz < 1 and al > 0 and kk > 0 and al < 1 + kk
+        lhs = p[case.polynomial].subs(point)
+        assert lhs == num.as_expr().subs(vals) / den.subs(vals)
+        e = p["e"].subs(point)
+        if case.name == "C":
+            assert e <= 0
+        else:
+            assert zz < FCert.margin_cut(float(al)) + 1e-15
+
+
+def _chi_mp(al, kk, zz, dps=40):
+    """The fold-gamma margin chi = 2 sqrt(Y) - X in mpmath, from the definitions (gamma = n/e or oo)."""
+    with mpmath.workdps(dps):
+        al, kk, zz = mpmath.mpf(al), mpmath.mpf(kk), mpmath.mpf(zz)
+        n = (1 + al) * ((3 - al) * (1 + al) + (3 + al) * kk)
+        e = (1 + al) * (2 + kk) - kk**2
+        L = 1 + kk - al * zz
+        if e > 0:
+            g = n / e
+            w = (al**2 + (g - 1) * (1 + kk)) / (L * ((al - zz) ** 2 + g * (1 + kk - zz**2)))
+        else:
+            w = (1 + kk) / (L * (1 + kk - zz**2))
+        s2 = 1 - zz**2
+        X = -2 * zz + s2 * (al - zz) * w
+        Y = 1 + s2 * (al * zz - 1) * w
+        return 2 * mpmath.sqrt(Y) - X, X
+
+
+@settings(max_examples=40, deadline=None)
+@given(la=st.floats(np.log(1e-4), np.log(1e4)), lk=st.floats(np.log(1e-4), np.log(1e4)),
+       frac=st.floats(1e-6, 1.0), zz=st.floats(-0.999999, 0.999999))
+def test_the_proved_inequality_in_40_digits_over_far_ranges(la, lk, frac, zz):
+    """chi >= 0 at the fold gamma (mpmath, 40 digits) for 1e-4 <= k <= 1e4, alpha = frac (1 + k) with
+    alpha >= 1e-4 resp. log-uniform; and X <= 0 for z >= margin_cut(alpha)."""
+    kk = float(np.exp(lk))
+    for al in (frac * (1 + kk) * (1 - 1e-9), min(float(np.exp(la)), (1 + kk) * (1 - 1e-9))):
+        chi, X = _chi_mp(al, kk, zz)
+        assert chi >= -mpmath.mpf(10) ** -30
+        if zz >= FCert.margin_cut(al):
+            assert X <= 0
+
+
+def test_the_margin_on_a_dense_grid_and_where_S_alone_fails():
+    """On a 60 x 60 log grid (1e-3 <= alpha, k <= 1e3, alpha < 1 + k) and 4001 latitudes, S >= 0 below
+    margin_cut (where e > 0), R_inf >= 0 (where e <= 0), and fold_gamma_margin >= 0; S < 0 somewhere
+    above the cut (alpha = 1, k = 0.005, z = 0.8), so the cut is needed."""
+    p = FCert.margin_polynomials()
+    z, a, k = p["symbols"]
+    fS, fR = (sp.lambdify((z, a, k), p[n], "numpy") for n in ("S", "R_inf"))
+    zs = np.linspace(-1, 0.9999, 4001)
+    for al in np.geomspace(1e-3, 1e3, 60):
+        for kk in np.geomspace(1e-3, 1e3, 60):
+            if al >= 1 + kk:
+                continue
+            e = (1 + al) * (2 + kk) - kk**2
+            below = zs < FCert.margin_cut(al)
+            scale = np.abs(fS(zs, al, kk)).max() if e > 0 else np.abs(fR(zs, al, kk)).max()
+            if e > 0:
+                assert fS(zs[below], al, kk).min() >= -1e-12 * scale
+            else:
+                assert fR(zs, al, kk).min() >= -1e-12 * scale
+            assert FC.fold_gamma_margin(al, kk, zs[1:]).min() >= -1e-9
+    assert fS(0.8, 1.0, 0.005) < 0 and _chi_mp(1.0, 0.005, 0.8)[1] < 0
+
+
+def test_certificate_errors():
+    with pytest.raises(ValueError, match="name must be one of"):
+        FCert.positivity_certificate("D")
+    with pytest.raises(ValueError, match="alpha must be positive"):
+        FCert.margin_cut([0.5, 0.0])

@@ -64,3 +64,9 @@ from .fold_criterion import (  # noqa: E402,F401
 
 __all__ += ["kinetic_factors", "sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
             "double_zero_polynomial", "latitude_margin", "fold_gamma_margin"]
+
+from .fold_certificate import (  # noqa: E402,F401
+    margin_polynomials, margin_cut, CertificateCase, CERTIFICATE_CASES, positivity_certificate,
+)
+
+__all__ += ["margin_polynomials", "margin_cut", "CertificateCase", "CERTIFICATE_CASES", "positivity_certificate"]
