@@ -56,10 +56,11 @@ criterion holds at z iff :math:`A < 0`, or :math:`B < 0` and :math:`B^2 > 4AC`
   :math:`|K| \le (1-\gamma)(1+k)`, :math:`E \ge \gamma(1 + k - z^2)`, γ ≥ 1/2 and
   :math:`c/(c + k) \le 1/(1 + k)` for c ≤ 1).
 
-Not proved: that :math:`\chi` has no interior double zero (an interior degenerate cusp) when
-α < 1 + k and γ < fold_gamma.  By the last two points this is a statement in (α, k) alone:
+The remaining statement, that :math:`\chi` has no interior double zero (an interior degenerate cusp)
+when α < 1 + k and γ < fold_gamma, is by the last two points a statement in (α, k) alone:
 χ ≥ 0 on (−1, 1) at the w of γ = fold_gamma (where e > 0), or of γ → ∞ (where e ≤ 0)
-(:func:`fold_gamma_margin`); every smaller γ then has w in [0, that w] or w < 0.
+(:func:`fold_gamma_margin`); every smaller γ then has w in [0, that w] or w < 0.  It is proved by
+the positivity certificate of :mod:`ttlib.atlas.fold_certificate`.
 """
 from __future__ import annotations
 
