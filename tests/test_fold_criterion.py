@@ -253,7 +253,7 @@ from ttlib.atlas import fold_certificate as FCert  # noqa: E402
 def test_margin_polynomials_are_the_criterion_cleared_of_denominators():
     """Re-derived in sympy from the closed forms: 4Y - X^2 = (1 - z^2) Q; Q (L eE)^2 = R = (1 + z) S at
     gamma = n/e; e K = (1 + alpha + k)^3; R_inf is Q (L(1+k-z^2))^2 at the gamma -> oo limit of w;
-    TX = X L eE; and n/e is fold_gamma."""
+    TX = X L eE; and w2 of the pole series vanishes at gamma = n/e."""
     (z, a, k, g), _, c = FC.sector_forms_symbolic()
     p = FCert.margin_polynomials()
     assert p["symbols"] == (z, a, k)
@@ -269,9 +269,9 @@ def test_margin_polynomials_are_the_criterion_cleared_of_denominators():
     w_inf = sp.limit(w, g, sp.oo)
     assert sp.simplify(w_inf - (1 + k) / (c["L"] * (1 + k - z**2))) == 0
     assert sp.simplify(Q.subs(w, w_inf) * (c["L"] * (1 + k - z**2)) ** 2 - p["R_inf"]) == 0
-    f = sp.lambdify((a, k), n / e)
-    for al, kk in [(0.3, 0.4), (2.0, 1.5), (0.01, 0.02)]:
-        assert np.isclose(f(al, kk), float(A.fold_gamma(al, kk)), rtol=1e-13)
+    ap, kp, gp = sp.symbols("alpha k gamma", positive=True)     # n/e is the root of w2 (the pole fold)
+    w2 = A.pole_series_closed_form()[2]
+    assert sp.simplify(w2.subs(gp, (n / e).subs({a: ap, k: kp}))) == 0
 
 
 @pytest.mark.parametrize("case", FCert.CERTIFICATE_CASES, ids=lambda c: c.name)

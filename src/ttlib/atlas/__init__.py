@@ -50,12 +50,12 @@ __all__ = [
 ]
 
 from .folds import (  # noqa: E402,F401
-    pole_series, pole_series_closed_form, fold_gamma, h_turning_point, is_folded, maxwell_threshold,
-    kinetic_factors, kinetic_forms, fold_witness, FOLD_SCAN_Z, fold_scan,
+    pole_series, pole_series_closed_form, fold_gamma, fold_gamma_parts_symbolic, h_turning_point, is_folded,
+    maxwell_threshold, kinetic_factors, kinetic_forms, fold_witness, FOLD_SCAN_Z, fold_scan,
 )
 
-__all__ += ["pole_series", "pole_series_closed_form", "fold_gamma", "h_turning_point", "is_folded",
-            "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]
+__all__ += ["pole_series", "pole_series_closed_form", "fold_gamma", "fold_gamma_parts_symbolic", "h_turning_point",
+            "is_folded", "maxwell_threshold", "kinetic_forms", "fold_witness", "FOLD_SCAN_Z", "fold_scan"]
 
 from .fold_criterion import (  # noqa: E402,F401
     sector_forms_symbolic, SectorForms, sector_forms, closed_form_witness, double_zero_polynomial, latitude_margin,

@@ -30,7 +30,7 @@ z = α (values :math:`\alpha(\alpha^2 - 1)/2` and :math:`2\alpha(\alpha^2 - 1)`)
 :math:`z_1` is concave in α with tangent :math:`(2\alpha + 1)/6` at α = 1, so X ≤ 0 on
 [(2α + 1)/6, 1).  Together: X ≤ 0 on [ζ(α), 1) with ζ = :func:`margin_cut`.
 
-**The certificate** (:data:`CERTIFICATE_CASES`, :func:`positivity_certificate`).  Five cases cover every
+**The certificate** (``CERTIFICATE_CASES``, :func:`positivity_certificate`).  Four cases cover every
 α < 1 + k.  In each, a rational substitution maps the positive orthant of new variables onto the case's
 domain of (z, α, k), and the polynomial times a positive denominator has only non-negative integer
 coefficients, so it is ≥ 0 there (and by continuity on the closure):
@@ -56,6 +56,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..validation import check_finite
 from .fold_criterion import sector_forms_symbolic
+from .folds import fold_gamma_parts_symbolic
 
 __all__ = ["margin_polynomials", "margin_cut", "CertificateCase", "CERTIFICATE_CASES",
            "positivity_certificate"]
@@ -66,8 +67,8 @@ def _margin_polynomials():
     import sympy as sp
 
     (z, al, k, ga), _, c = sector_forms_symbolic()
-    n = (1 + al) * ((3 - al) * (1 + al) + (3 + al) * k)
-    e = (1 + al) * (2 + k) - k**2
+    _al, _k, n, e = fold_gamma_parts_symbolic()
+    n, e = (x.subs({_al: al, _k: k}) for x in (n, e))
     L = c["L"]
     Et = sp.expand(sp.cancel(e * c["E"].subs(ga, n / e)))                 # e E at gamma_f, a polynomial
     Kt = sp.factor(sp.cancel(e * c["K"].subs(ga, n / e)))      # e K at gamma_f = (1 + alpha + k)^3
@@ -203,7 +204,7 @@ def _certificate(name: str):
 def positivity_certificate(name: str) -> tuple:
     r"""The certificate of one case: the polynomial after substitution, with non-negative coefficients.
 
-    The case's polynomial (S or :math:`R_\infty`) after the substitution of :data:`CERTIFICATE_CASES`
+    The case's polynomial (S or :math:`R_\infty`) after the substitution of ``CERTIFICATE_CASES``
     equals ``numerator / denominator``, the denominator a positive constant times powers of
     a positive linear form in the new variables.  Every coefficient of the numerator is a non-negative integer, so the case's
     polynomial is ≥ 0 on its domain.

@@ -71,7 +71,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..validation import check_finite
-from .folds import kinetic_factors
+from .folds import fold_gamma, kinetic_factors
 
 __all__ = ["sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
            "double_zero_polynomial", "latitude_margin", "fold_gamma_margin"]
@@ -378,11 +378,10 @@ def fold_gamma_margin(alpha: float, k: float, z: ArrayLike) -> NDArray:
     alpha, k = float(alpha), float(k)
     if alpha >= 1 + k:
         raise ValueError("alpha must be below 1 + k (beyond it the top folds by the cusp mechanism)")
-    n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
-    e = (1 + alpha) * (2 + k) - k**2
+    g_f = float(fold_gamma(alpha, k))                 # n/e (> 1 + alpha) where e > 0, inf where e <= 0
     L = 1 + k - alpha * z
-    if e > 0:
-        w = _closed_forms(z, alpha, k, n / e)["w"]
+    if np.isfinite(g_f):
+        w = _closed_forms(z, alpha, k, g_f)["w"]
     else:
         w = (1 + k) / (L * (1 + k - z**2))
     return latitude_margin(alpha, z, w)

@@ -229,6 +229,33 @@ def pole_series_closed_form() -> tuple:
     return _pole_series_closed_form()
 
 
+def _fold_gamma_parts(alpha, k):
+    """n and e of fold_gamma, gamma_fold = n/e; numpy or sympy arguments."""
+    return (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k), (1 + alpha) * (2 + k) - k**2
+
+
+def fold_gamma_parts_symbolic() -> tuple:
+    r"""The numerator n and denominator e of :math:`\gamma_{\rm fold} = n/e` (:func:`fold_gamma`) in sympy.
+
+    Returns
+    -------
+    alpha, k : sympy.Symbol
+        Real symbols, the same as those of :func:`ttlib.atlas.sector_forms_symbolic`.
+    n, e : sympy.Expr
+        :math:`n = (1+\alpha)[(3-\alpha)(1+\alpha) + (3+\alpha)k]`, :math:`e = (1+\alpha)(2+k) - k^2` [1].
+
+    Examples
+    --------
+    >>> a, k, n, e = fold_gamma_parts_symbolic()
+    >>> float((n / e).subs({a: 0.3, k: 0.4})) == float(fold_gamma(0.3, 0.4))
+    True
+    """
+    import sympy as sp
+
+    a, k = sp.symbols("alpha k", real=True)
+    return (a, k, *_fold_gamma_parts(a, k))
+
+
 def fold_gamma(alpha: ArrayLike, k: ArrayLike) -> NDArray:
     r"""The smallest γ = I1/I3 at which tops with this α and k have a folded surface next to the θ = π line.
 
@@ -269,8 +296,7 @@ def fold_gamma(alpha: ArrayLike, k: ArrayLike) -> NDArray:
     (2.1213, True)
     """
     alpha, k = _check_ratios(alpha, k)
-    n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
-    e = (1 + alpha) * (2 + k) - k**2
+    n, e = _fold_gamma_parts(alpha, k)
     with np.errstate(divide="ignore", invalid="ignore"):
         out = np.where(e > 0, np.maximum(0.5, n / e), np.inf)
     return out[()] if out.ndim == 0 else out
