@@ -56,10 +56,11 @@ criterion holds at z iff :math:`A < 0`, or :math:`B < 0` and :math:`B^2 > 4AC`
   :math:`|K| \le (1-\gamma)(1+k)`, :math:`E \ge \gamma(1 + k - z^2)`, γ ≥ 1/2 and
   :math:`c/(c + k) \le 1/(1 + k)` for c ≤ 1).
 
-Not proved: that :math:`\chi` has no interior double zero (an interior degenerate cusp) when
-α < 1 + k and γ < fold_gamma.  By the last two points this is a statement in (α, k) alone:
+The remaining statement, that :math:`\chi` has no interior double zero (an interior degenerate cusp)
+when α < 1 + k and γ < fold_gamma, is by the last two points a statement in (α, k) alone:
 χ ≥ 0 on (−1, 1) at the w of γ = fold_gamma (where e > 0), or of γ → ∞ (where e ≤ 0)
-(:func:`fold_gamma_margin`); every smaller γ then has w in [0, that w] or w < 0.
+(:func:`fold_gamma_margin`); every smaller γ then has w in [0, that w] or w < 0.  It is proved by
+the positivity certificate of :mod:`ttlib.atlas.fold_certificate`.
 """
 from __future__ import annotations
 
@@ -70,7 +71,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..validation import check_finite
-from .folds import kinetic_factors
+from .folds import fold_gamma, kinetic_factors
 
 __all__ = ["sector_forms_symbolic", "SectorForms", "sector_forms", "closed_form_witness",
            "double_zero_polynomial", "latitude_margin", "fold_gamma_margin"]
@@ -377,11 +378,10 @@ def fold_gamma_margin(alpha: float, k: float, z: ArrayLike) -> NDArray:
     alpha, k = float(alpha), float(k)
     if alpha >= 1 + k:
         raise ValueError("alpha must be below 1 + k (beyond it the top folds by the cusp mechanism)")
-    n = (1 + alpha) * ((3 - alpha) * (1 + alpha) + (3 + alpha) * k)
-    e = (1 + alpha) * (2 + k) - k**2
+    g_f = float(fold_gamma(alpha, k))                 # n/e (> 1 + alpha) where e > 0, inf where e <= 0
     L = 1 + k - alpha * z
-    if e > 0:
-        w = _closed_forms(z, alpha, k, n / e)["w"]
+    if np.isfinite(g_f):
+        w = _closed_forms(z, alpha, k, g_f)["w"]
     else:
         w = (1 + k) / (L * (1 + k - z**2))
     return latitude_margin(alpha, z, w)
