@@ -366,3 +366,35 @@ def test_certificate_errors():
         FCert.positivity_certificate("D")
     with pytest.raises(ValueError, match="alpha must be positive"):
         FCert.margin_cut([0.5, 0.0])
+
+
+@settings(max_examples=200)
+@given(st.floats(0.01, 0.99), st.floats(np.log(1e-3), np.log(1e3)), st.floats(0.0, 1.0))
+def test_the_bounds_on_X_that_the_proof_uses_below_alpha_one(a, lk, frac):
+    """Proposition prop-folds-no-third, 'Where X <= 0', for alpha < 1: at gamma_f (or gamma -> infinity)
+    X < (2 alpha z^2 - 3 z + alpha)/(1 - alpha z) for z < alpha, and that bound is negative on
+    [alpha/2, alpha)."""
+    k = float(np.exp(lk))
+    z = a / 2 + frac * (a / 2) * (1 - 1e-9)
+    g = float(A.fold_gamma(a, k))
+    g = g if np.isfinite(g) else 1e9
+    X = float(FC.sector_forms(a, k, g, np.array([z])).X[0])
+    bound = (2 * a * z * z - 3 * z + a) / (1 - a * z)
+    assert X < bound < 0
+
+
+@settings(max_examples=200)
+@given(st.floats(1.0, 50.0), st.floats(0.0, 1.0), st.floats(np.log(1e-6), np.log(1e3)))
+def test_the_bound_on_X_that_the_proof_uses_from_alpha_one(a, frac, lk):
+    """The same for alpha >= 1 and k > alpha - 1: X <= -(1 - z)(2 z^2 + z - alpha)/(alpha - z^2), which is
+    <= 0 from z_1 = (sqrt(1 + 8 alpha) - 1)/4 on (when z_1 < 1)."""
+    k = a - 1 + float(np.exp(lk))
+    z1 = (np.sqrt(1 + 8 * a) - 1) / 4
+    z = -1 + 1e-9 + 2 * frac * (1 - 1e-9)
+    g = float(A.fold_gamma(a, k))
+    g = g if np.isfinite(g) else 1e9
+    X = float(FC.sector_forms(a, k, g, np.array([z])).X[0])
+    bound = -(1 - z) * (2 * z * z + z - a) / (a - z * z)
+    assert X <= bound + 1e-12 * (1 + abs(bound))
+    if z1 <= z < 1:
+        assert bound <= 1e-15

@@ -23,7 +23,7 @@ resp. :math:`R_\infty \ge 0` (e ≤ 0), or X ≤ 0.
 
 **Where X ≤ 0.**  w increases with γ (∂w/∂γ = L/E² > 0), so :math:`w < w_\infty`, and
 :math:`w_\infty` decreases in k.  For α < 1 (any k > 0), :math:`w_\infty < 1/((1 - \alpha z)(1 - z^2))` and
-:math:`X < -(2\alpha z^2 - 3z + \alpha)/(1 - \alpha z)`, whose numerator is negative at z = α/2 and at
+:math:`X < (2\alpha z^2 - 3z + \alpha)/(1 - \alpha z)`, whose numerator is negative at z = α/2 and at
 z = α (values :math:`\alpha(\alpha^2 - 1)/2` and :math:`2\alpha(\alpha^2 - 1)`) and convex, so X < 0 on
 [α/2, α); on [α, 1), X ≤ −2z < 0.  For α ≥ 1 (k > α − 1), :math:`w_\infty \le 1/((1 - z)(\alpha - z^2))` and
 :math:`X \le -(1 - z)(2z^2 + z - \alpha)/(\alpha - z^2) \le 0` for z ≥ :math:`z_1 = (\sqrt{1 + 8\alpha} - 1)/4`;
