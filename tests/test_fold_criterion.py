@@ -339,15 +339,16 @@ def test_the_proved_inequality_in_40_digits_over_far_ranges(la, lk, frac, zz):
 
 
 def test_the_margin_on_a_dense_grid_and_where_S_alone_fails():
-    """On a 60 x 60 log grid (1e-3 <= alpha, k <= 1e3, alpha < 1 + k) and 4001 latitudes, S >= 0 below
+    """On a 30 x 30 log grid (1e-3 <= alpha, k <= 1e3, alpha < 1 + k; chapter 9 checks a 70 x 70 one) and
+    4001 latitudes, S >= 0 below
     margin_cut (where e > 0), R_inf >= 0 (where e <= 0), and fold_gamma_margin >= 0; S < 0 somewhere
     above the cut (alpha = 1, k = 0.005, z = 0.8), so the cut is needed."""
     p = FCert.margin_polynomials()
     z, a, k = p["symbols"]
     fS, fR = (sp.lambdify((z, a, k), p[n], "numpy") for n in ("S", "R_inf"))
     zs = np.linspace(-1, 0.9999, 4001)
-    for al in np.geomspace(1e-3, 1e3, 60):
-        for kk in np.geomspace(1e-3, 1e3, 60):
+    for al in np.geomspace(1e-3, 1e3, 30):
+        for kk in np.geomspace(1e-3, 1e3, 30):
             if al >= 1 + kk:
                 continue
             e = (1 + al) * (2 + kk) - kk**2
