@@ -91,7 +91,12 @@ class _StickSlipKernel:
     def __call__(self, Z: NDArray):
         top, st = self.top, self.stick
         zero = np.zeros(Z.shape[1])
-        dr, F = self.roll([Z[0], Z[1], Z[2], Z[3], Z[4], Z[5], zero, zero, zero])
+        if st.any():
+            dr, F = self.roll([Z[0], Z[1], Z[2], Z[3], Z[4], Z[5], zero, zero, zero])
+            if st.all():
+                return [dr[i] for i in range(6)] + [zero, zero], F[2], np.ones(Z.shape[1])
+        else:                                   # every run slides: the rolling equations are not needed
+            dr, F = [zero] * 6, (zero, zero, zero)
         Y = np.array(Z, dtype=float)
         Y[6:8] = Z[6:8] + rolling_velocity(top, Z)
         with np.errstate(divide="ignore", invalid="ignore"):   # the sliding law is not used where v_A = 0
@@ -143,7 +148,7 @@ def _switches(f: "_StickSlipKernel", X: NDArray, Xn: NDArray, ok: NDArray, h: ND
     accepted steps, the next steps, the runs whose slip ended (|v_A| <= SLIP_FLOOR) and those whose
     stick ended, with the cone excess at Xn."""
     st = f.stick
-    r1 = cone_excess(f.rolling_force(Xn), f.mu)
+    r1 = cone_excess(f.rolling_force(Xn), f.mu) if st.any() else np.full(st.size, -1.0)
     cross = st & (r1 > 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         q = np.where(cross, r_old / (r_old - r1), 1.0)
