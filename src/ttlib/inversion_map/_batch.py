@@ -9,7 +9,8 @@ from scipy.integrate import RK45
 
 from ..kinematics import euler_to_vector
 from ..sliding import PATCH_RADIUS, SINGULAR_MARGIN, check_friction_law, check_patch_radius, sliding_kernel
-from ..sliding.stick_slip import MAX_SWITCHES, SLIP_FLOOR, cone_excess, rolling_velocity, stick_kernel
+from ..sliding.stick_slip import (MAX_SWITCHES, SLIP_FLOOR, cone_excess, rolling_velocity, rolling_velocity_rate,
+                                  slip_direction, stick_kernel)
 from ..top import TippeTop
 from ..validation import check_angle, check_real
 from .outcomes import INVERTED_THETA, SlidingOutcomes
@@ -101,12 +102,8 @@ class _StickSlipKernel:
         Y[6:8] = Z[6:8] + rolling_velocity(top, Z)
         with np.errstate(divide="ignore", invalid="ignore"):   # the sliding law is not used where v_A = 0
             ds, gs, cs = self.slip(Y)
-        w1, w2, w3, n1, n2, n3 = Z[:6]
-        o1, o2, o3, d1, d2, d3 = ds[:6]
-        Ra = top.R * top.alpha
-        a1, a2, a3 = Ra * n1, Ra * n2, Ra * n3 - top.R
-        dv1 = ds[6] + (o2 * a3 - o3 * a2) + Ra * (w2 * d3 - w3 * d2)
-        dv2 = ds[7] + (o3 * a1 - o1 * a3) + Ra * (w3 * d1 - w1 * d3)
+        r1, r2, _ = rolling_velocity_rate(top, Z[:6], ds[:6])
+        dv1, dv2 = ds[6] - r1, ds[7] - r2
         dx = [np.where(st, dr[i], ds[i]) for i in range(6)] + [np.where(st, 0.0, dv1), np.where(st, 0.0, dv2)]
         return dx, np.where(st, F[2], gs), np.where(st, 1.0, cs)
 
@@ -121,15 +118,8 @@ def _settle(mu: NDArray, Z: NDArray, f: "_StickSlipKernel") -> tuple[NDArray, ND
     F = f.rolling_force(Z)
     inside = cone_excess(F, mu) <= 0.0
     Z = Z.copy()
-    Z[6:8] = np.where(inside, 0.0, _slip_direction(F) * 2.0 * SLIP_FLOOR)
+    Z[6:8] = np.where(inside, 0.0, slip_direction(F) * 2.0 * SLIP_FLOOR)
     return Z, inside
-
-
-def _slip_direction(F: tuple) -> NDArray:
-    """(2, n): -F_xy/|F_xy| (where F_xy = 0, which only a run inside the cone has, 0)."""
-    norm = np.hypot(F[0], F[1])
-    safe = np.where(norm > 0.0, norm, 1.0)
-    return -np.array([F[0], F[1]]) / safe
 
 
 #: a switch from stick to slip is accepted at the end of a step if the rolling force left the friction
@@ -184,7 +174,7 @@ def _switch(f: "_StickSlipKernel", X: NDArray, K0: NDArray, r_old: NDArray, r1: 
     settled, inside = _settle(f.mu, X, f)
     X = X.copy()
     X[6:8] = np.where(arrive, settled[6:8],
-                      np.where(onset, 2.0 * SLIP_FLOOR * _slip_direction(f.rolling_force(X)), X[6:8]))
+                      np.where(onset, 2.0 * SLIP_FLOOR * slip_direction(f.rolling_force(X)), X[6:8]))
     f.stick = np.where(arrive, inside, np.where(onset, False, f.stick))
     dx, gn, _ = f(X)
     K0 = np.where(cols, np.array(dx), K0)

@@ -98,12 +98,12 @@ from .friction_laws import (  # noqa: F401
 )
 from .runs import SINGULAR_MARGIN, SlidingTrajectory, simulate_sliding  # noqa: F401
 from .stick_slip import (  # noqa: F401
-    MAX_SWITCHES, SLIP_FLOOR, StickSlipPath, cone_excess, rolling_velocity, run_stick_slip, slip_speed, slip_start,
-    stick_kernel,
+    MAX_SWITCHES, SLIP_FLOOR, StickSlipPath, cone_excess, rolling_velocity, rolling_velocity_rate, run_stick_slip,
+    slip_direction, slip_speed, slip_start, stick_kernel,
 )
 
 __all__ = ["SlidingTrajectory", "sliding_rhs", "sliding_kernel", "simulate_sliding", "FRICTION_LAWS",
            "COULOMB_SMOOTHING", "PATCH_RADIUS", "check_friction_law", "check_patch_radius",
            "contensou_closed_form", "contensou_factors", "contensou_patch_integrals",
            "SLIP_FLOOR", "MAX_SWITCHES", "StickSlipPath", "run_stick_slip", "stick_kernel", "rolling_velocity",
-           "slip_speed", "cone_excess", "slip_start"]
+           "rolling_velocity_rate", "slip_speed", "slip_direction", "cone_excess", "slip_start"]

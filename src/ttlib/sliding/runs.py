@@ -258,19 +258,17 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         x, angles = sample_path(sol, t_out, fine)
         sticking = np.zeros(t_out.size, dtype=bool)
         message, nfev, switches = sol.message, int(sol.nfev), ()
-    rows = [_dynamics(top, x[:, i], mu, friction, eps, patch_radius) if not sticking[i] else None
-            for i in range(x.shape[1])]
-    stick = stick_kernel(top)
+    # while it sticks (v_A = 0 to the integration's accuracy) the velocities are those of the frictionless
+    # formulas, the force is the one rolling needs, and the contact factor the frictionless one
     frictionless = sliding_kernel(top, 0.0)
-    for i in np.flatnonzero(sticking):
-        # rolling: the force is the one rolling needs; v_A = 0 (to the integration's accuracy)
-        xi = x[:, i]
-        v_i = np.array([xi[11], xi[12], -top.R * top.alpha * np.cross(xi[:3], xi[3:6])[2]])
-        vA_i = v_i + np.cross(xi[:3], top.R * (top.alpha * xi[3:6] - _Z))
-        rows[i] = (None, None, None, v_i, vA_i, np.array(stick(xi)[1]), None, 0.0)
+    rows = [_dynamics(top, x[:, i], 0.0, "viscous") if sticking[i] else
+            _dynamics(top, x[:, i], mu, friction, eps, patch_radius) for i in range(x.shape[1])]
     v = np.array([r[3] for r in rows])
     vA = np.array([r[4] for r in rows])
     F = np.array([r[5] for r in rows])
+    if sticking.any():
+        stick = stick_kernel(top)
+        F[sticking] = np.array([stick(x[:, i])[1] for i in np.flatnonzero(sticking)])
     torque = np.array([r[7] for r in rows], dtype=float)
     factor = np.array([(frictionless if sticking[i] else kernel)(x[:, i])[2] for i in range(x.shape[1])])
     e3 = x[3:6]

@@ -91,20 +91,55 @@ def stick_kernel(top: "TippeTop") -> Callable[[Sequence], tuple[list, tuple]]:
     >>> bool(np.allclose(F, contact_force(top, x[:6]), rtol=1e-12))
     True
     """
-    m, R, Ra, grav = top.m, top.R, top.R * top.alpha, top.g
+    m, grav = top.m, top.g
     roll = rolling_kernel(top)
 
     def f(x):
-        w1, w2, w3, n1, n2, n3 = x[:6]
-        o1, o2, o3, d1, d2, d3, bd1, bd2, bd3, vx, vy = roll(x)
-        a1, a2, a3 = Ra * n1, Ra * n2, Ra * n3 - R
-        # F = m g z - m (omega_dot x a + omega x adot), adot = R alpha e3_dot
-        F1 = -m * ((o2 * a3 - o3 * a2) + Ra * (w2 * d3 - w3 * d2))
-        F2 = -m * ((o3 * a1 - o1 * a3) + Ra * (w3 * d1 - w1 * d3))
-        F3 = m * grav - m * ((o1 * a2 - o2 * a1) + Ra * (w1 * d2 - w2 * d1))
-        return [o1, o2, o3, d1, d2, d3, bd1, bd2, bd3, vx, vy, F1 / m, F2 / m], (F1, F2, F3)
+        dx = roll(x)
+        # rolling: m dv/dt = F - m g z with dv/dt the rate of the rolling velocity
+        r1, r2, r3 = rolling_velocity_rate(top, x[:6], dx[:6])
+        F1, F2, F3 = m * r1, m * r2, m * grav + m * r3
+        return [*dx, F1 / m, F2 / m], (F1, F2, F3)
 
     return f
+
+
+def rolling_velocity_rate(top: "TippeTop", x: Sequence, dx: Sequence) -> tuple:
+    r"""The time derivative of the rolling velocity :math:`-\omega\times a`: :math:`-(\dot\omega\times a + \omega\times\dot a)`.
+
+    With :math:`a = R(\alpha\hat 3 - \hat z)` and :math:`\dot a = R\alpha\,\dot{\hat 3}`.  The
+    acceleration of the centre of mass of a top that rolls, and the part of :math:`\dot v_{CM}` that
+    :math:`\dot v_A = \dot v_{CM} + \frac{d}{dt}(\omega\times a)` subtracts.
+
+    Parameters
+    ----------
+    top : TippeTop
+        The top's parameters.
+    x : sequence of 6 floats or arrays
+        ``(omega, e3)`` [rad/s, -].
+    dx : sequence of 6 floats or arrays
+        Their time derivatives ``(omega_dot, e3_dot)`` [rad/s², 1/s].
+
+    Returns
+    -------
+    tuple
+        The three components [m/s²], floats or arrays like ``x``.
+
+    Examples
+    --------
+    A vertical spin without angular acceleration:
+
+    >>> from ttlib.top import DEFAULT_TOP as top
+    >>> [float(c) + 0.0 for c in rolling_velocity_rate(top, [0, 0, 100.0, 0, 0, 1.0], [0.0] * 6)]
+    [0.0, 0.0, 0.0]
+    """
+    w1, w2, w3, n1, n2, n3 = x[:6]
+    o1, o2, o3, d1, d2, d3 = dx[:6]
+    Ra = top.R * top.alpha
+    a1, a2, a3 = Ra * n1, Ra * n2, Ra * n3 - top.R
+    return (-((o2 * a3 - o3 * a2) + Ra * (w2 * d3 - w3 * d2)),
+            -((o3 * a1 - o1 * a3) + Ra * (w3 * d1 - w1 * d3)),
+            -((o1 * a2 - o2 * a1) + Ra * (w1 * d2 - w2 * d1)))
 
 
 def rolling_velocity(top: "TippeTop", x: Sequence) -> NDArray:
@@ -186,6 +221,32 @@ def cone_excess(F: Sequence, mu) -> NDArray:
     return np.hypot(F[0], F[1]) - mu * F[2]
 
 
+def slip_direction(F: Sequence) -> NDArray:
+    r"""The direction in which a slip starts: :math:`\hat u = -F_{xy}/|F_{xy}|` (0 where :math:`F_{xy} = 0`).
+
+    Friction at the edge of the cone keeps the direction of the force that rolling needed and opposes
+    the slip.
+
+    Parameters
+    ----------
+    F : tuple
+        The rolling force [N]: three floats, or three arrays of one shape.
+
+    Returns
+    -------
+    ndarray, shape (2, ...)
+        :math:`\hat u` [-].
+
+    Examples
+    --------
+    >>> slip_direction((0.3, -0.4, 1.0)).tolist()
+    [-0.6, 0.8]
+    """
+    norm = np.hypot(F[0], F[1])
+    safe = np.where(norm > 0.0, norm, 1.0)
+    return -np.array([F[0], F[1]]) / safe
+
+
 def slip_start(top: "TippeTop", x: NDArray, F: Sequence) -> NDArray:
     r"""The state at which a slip starts: the rolling velocity plus :math:`2\,\delta\,\hat u`, :math:`\hat u = -F_{xy}/|F_{xy}|`.
 
@@ -215,8 +276,7 @@ def slip_start(top: "TippeTop", x: NDArray, F: Sequence) -> NDArray:
     [0.0, -2e-06]
     """
     x = np.array(x, dtype=float)
-    norm = np.hypot(F[0], F[1])
-    x[-2:] = rolling_velocity(top, x) - 2.0 * SLIP_FLOOR * np.array([F[0], F[1]]) / norm
+    x[-2:] = rolling_velocity(top, x) + 2.0 * SLIP_FLOOR * slip_direction(F)
     return x
 
 
@@ -344,7 +404,7 @@ def run_stick_slip(top: "TippeTop", state0: NDArray, t: NDArray, mu: float, rtol
     if slip_speed(top, x) <= SLIP_FLOOR:
         x, sticking = settle(x)
     t0, t_end = float(t[0]), float(t[-1])
-    ts, xs, sts, fines, switches = [], [], [], [], []
+    ts, sts, fines, switches = [], [], [], []
     nfev, lost, sing, message = 0, None, None, ""
     while True:
         t_seg = np.unique(np.r_[t0, t[(t > t0) & (t <= t_end)], t_end])
@@ -358,7 +418,6 @@ def run_stick_slip(top: "TippeTop", state0: NDArray, t: NDArray, mu: float, rtol
         message = sol.message
         keep = t_out[np.isin(t_out, t) & ((t_out > t0) | (not ts and t_out == t[0]))]
         ts.append(keep)
-        xs.append(sol.sol(keep) if keep.size else np.empty((13, 0)))
         sts.append(np.full(keep.size, sticking))
         fines.append((fine, sol.sol(fine)))
         hit = [ev.size > 0 for ev in sol.t_events]
@@ -392,8 +451,6 @@ def run_stick_slip(top: "TippeTop", state0: NDArray, t: NDArray, mu: float, rtol
         start += tf.size
     pos = np.concatenate(pos).astype(int)
     angles = {k: v[pos] for k, v in angles.items()}
-    t_all = np.concatenate(ts)
-    x_all = np.concatenate(xs, axis=1)
-    return StickSlipPath(t=t_all, x=x_all, sticking=np.concatenate(sts), angles=angles,
+    return StickSlipPath(t=np.concatenate(ts), x=x_fine[:, pos], sticking=np.concatenate(sts), angles=angles,
                          switch_times=tuple(switches), contact_lost_at=lost, singular_at=sing,
                          nfev=nfev, message=message)
