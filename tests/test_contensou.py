@@ -63,10 +63,13 @@ def test_closed_form_matches_quadrature_at_the_edges(x):
     _assert_matches_quadrature(x, 1.0)
 
 
-@pytest.mark.parametrize("x", np.geomspace(1.0, 1e4, 9).tolist() + EDGES)
+@pytest.mark.parametrize("x", np.geomspace(1.0, np.sqrt(20.0) * (1 - 1e-9), 9).tolist()
+                         + [x for x in EDGES if 0.05 <= min(x, 1 / x) ** 2])
 def test_closed_form_is_hypergeometric(x):
     """For x >= 1 the integrals are f = 2F1(-1/2, 1/2; 2; 1/x^2) and tau = 2F1(1/2, 1/2; 3; 1/x^2) / (4 x), and
-    for x <= 1 f = x 2F1(-1/2, 1/2; 2; x^2) (scipy's hyp2f1, an independent evaluation; 1e-13)."""
+    for x <= 1 f = x 2F1(-1/2, 1/2; 2; x^2) (scipy's hyp2f1, an independent evaluation; 1e-13).  Checked where
+    the law uses the elliptic closed forms, min(x, 1/x)^2 >= 0.05; below, the law is hyp2f1 itself and the
+    quadrature tests are its check."""
     f, tau = sliding.contensou_closed_form(x, 1.0)
     if x >= 1.0:
         assert f == pytest.approx(hyp2f1(-0.5, 0.5, 2.0, 1 / x**2), rel=1e-13)

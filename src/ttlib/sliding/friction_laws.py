@@ -9,7 +9,7 @@ law over the turning patch they are made of, in closed form (complete elliptic i
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import ellipe, ellipkm1
+from scipy.special import ellipe, ellipkm1, hyp2f1
 
 from ..validation import check_finite, check_real
 
@@ -102,35 +102,10 @@ def check_patch_radius(patch_radius: object) -> float:
     return radius
 
 
-#: below this parameter m the patch functions are summed as Taylor series (their closed forms cancel there)
+#: below this parameter m the patch functions are scipy's hypergeometric 2F1 (their closed forms cancel there)
 _SERIES_BELOW = 0.05
 #: the smallest positive float: (1 - m) K(m) is evaluated as p K(max(p, _TINY)), 0 at p = 1 - m = 0
 _TINY = float(np.finfo(float).tiny)
-#: terms of the Taylor series (the first left off is below 1e-15 of the sum for m < _SERIES_BELOW)
-_SERIES_TERMS = 10
-
-
-def _hypergeometric_taylor(a: float, b: float, c: float) -> tuple[float, ...]:
-    """The first :data:`_SERIES_TERMS` Taylor coefficients of 2F1(a, b; c; m), highest first."""
-    coeffs = [1.0]
-    for n in range(_SERIES_TERMS - 1):
-        coeffs.append(coeffs[-1] * (a + n) * (b + n) / ((c + n) * (n + 1)))
-    return tuple(coeffs[::-1])
-
-
-#: g(m) = 2F1(-1/2, 1/2; 2; m) and h(m) = 2F1(1/2, 1/2; 3; m) / 4 near m = 0 (see :func:`_patch_functions`)
-_G_TAYLOR = _hypergeometric_taylor(-0.5, 0.5, 2.0)
-_H_TAYLOR = tuple(c / 4.0 for c in _hypergeometric_taylor(0.5, 0.5, 3.0))
-
-
-def _horner(coeffs: tuple[float, ...], m):
-    """The polynomial with the coefficients ``coeffs`` (highest first) at m: plain arithmetic, floats or arrays."""
-    acc = 0.0
-    for c in coeffs:
-        acc = acc * m + c
-    return acc
-
-
 def _where(scalar: bool, cond, a, b):
     """``numpy.where`` for arrays, a plain conditional for scalars (the fast path of the scalar kernel)."""
     return (a if cond else b) if scalar else np.where(cond, a, b)
@@ -145,8 +120,9 @@ def _patch_functions(s, W, torque: bool):
     for :math:`x < 1`, or :math:`\tau` (if ``torque``); see
     :func:`contensou_closed_form` for the formulas.  Written with
     :math:`B = (E - (1-m)K)/m` and :math:`(1-m)D = (1-m)(K - E)/m`, which stay
-    finite at :math:`m = 1`, and with the Taylor series of g and h below
-    :math:`m = 0.05`, where the closed forms lose digits by cancellation.
+    finite at :math:`m = 1`, and below :math:`m = 0.05`, where the closed forms
+    lose digits by cancellation, with :math:`g = {}_2F_1(-\tfrac12,\tfrac12;2;m)` and
+    :math:`h = {}_2F_1(\tfrac12,\tfrac12;3;m)/4` (``scipy.special.hyp2f1``).
     Python (or numpy) floats in, float out; arrays in, array out.
     """
     scalar = isinstance(s, float) and isinstance(W, float)
@@ -160,8 +136,9 @@ def _patch_functions(s, W, torque: bool):
     ms = _where(scalar, small, _SERIES_BELOW, m)   # the closed forms are used for m >= _SERIES_BELOW only
     B, pD = (E - pK) / ms, (pK - p * E) / ms
     if not torque:
-        return _where(scalar, small, _horner(_G_TAYLOR, m), (2.0 * B + pD) * (4.0 / (3.0 * np.pi)))
-    h = _where(scalar, small, _horner(_H_TAYLOR, m), (pD + (3.0 * m - 1.0) * B) / ms * (4.0 / (9.0 * np.pi)))
+        return _where(scalar, small, _plain(hyp2f1(-0.5, 0.5, 2.0, m))[0], (2.0 * B + pD) * (4.0 / (3.0 * np.pi)))
+    h = _where(scalar, small, _plain(hyp2f1(0.5, 0.5, 3.0, m))[0] / 4.0,
+               (pD + (3.0 * m - 1.0) * B) / ms * (4.0 / (9.0 * np.pi)))
     inside = ((4.0 - 2.0 * m) * E - pK) * (4.0 / (9.0 * np.pi))
     return _where(scalar, s >= W, q * h, inside)
 
@@ -287,8 +264,8 @@ def contensou_closed_form(speed, w):
     :math:`f = 1 - 1/(8x^2) + \dots`, :math:`\tau = 1/(4x) + \dots` as x → ∞.
     For x ≥ 1, :math:`f = {}_2F_1(-\tfrac12,\tfrac12;2;x^{-2})` and
     :math:`\tau = {}_2F_1(\tfrac12,\tfrac12;3;x^{-2})/(4x)`, and for x ≤ 1,
-    :math:`f = x\,{}_2F_1(-\tfrac12,\tfrac12;2;x^2)`; their Taylor series are
-    used where the closed forms cancel.
+    :math:`f = x\,{}_2F_1(-\tfrac12,\tfrac12;2;x^2)`; these (``scipy.special.hyp2f1``)
+    are used where the closed forms cancel, :math:`\min(x, 1/x)^2 < 0.05`.
 
     Parameters
     ----------
