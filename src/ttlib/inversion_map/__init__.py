@@ -66,9 +66,9 @@ The package, one subject per module:
   :func:`lowest_spin`, :func:`spins_with`, :func:`count_between` and :func:`runs_below_lift_off`.
 """
 from .maps import (  # noqa: F401 - the public API of ttlib.inversion_map
-    RECORD_FIELDS, band_map, inversion_map, outcomes_record, sliding_outcomes, tops_outcomes,
+    band_map, inversion_map, outcomes_record, sliding_outcomes, tops_outcomes,
 )
-from .outcomes import INVERTED_THETA, OUTCOMES, RUN_FIELDS, SlidingOutcomes  # noqa: F401
+from .outcomes import INVERTED_THETA, OUTCOMES, RECORD_FIELDS, RUN_FIELDS, SlidingOutcomes  # noqa: F401
 from .spin_boundaries import (  # noqa: F401
     LiftOffBracket, count_between, lift_off_boundary, lowest_spin, runs_below_lift_off, spins_with,
 )

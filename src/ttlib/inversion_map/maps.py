@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..sliding import COULOMB_SMOOTHING, PATCH_RADIUS
 from ..top import TippeTop
 from ._batch import _TopArrays, _check_batch, _outcomes
-from .outcomes import SlidingOutcomes
+from .outcomes import RECORD_FIELDS, SlidingOutcomes
 
 def sliding_outcomes(top: "TippeTop", omega3: ArrayLike, mu: ArrayLike, friction: str = "viscous", *,
                      eps: float = COULOMB_SMOOTHING, patch_radius: float = PATCH_RADIUS,
@@ -292,7 +292,6 @@ def band_map(top: TippeTop, alpha: ArrayLike, gamma: ArrayLike, omega3: float, m
 
 
 #: the per-run arrays of SlidingOutcomes that outcomes_record returns
-RECORD_FIELDS = ("outcome", "t_half", "t_inverted", "t_stop", "min_normal_force", "theta_max", "n_steps")
 
 
 def outcomes_record(top: TippeTop, omega3: ArrayLike, mu: ArrayLike, friction: str = "viscous",

@@ -7,15 +7,16 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["OUTCOMES", "INVERTED_THETA", "RUN_FIELDS", "SlidingOutcomes"]
+__all__ = ["OUTCOMES", "INVERTED_THETA", "RECORD_FIELDS", "RUN_FIELDS", "SlidingOutcomes"]
 
 #: the outcomes of a run, by their code (``SlidingOutcomes.outcome``)
 OUTCOMES = ("inverted", "lift-off", "not inverted", "singular")
 #: a run counts as inverted once θ exceeds this [rad]
 INVERTED_THETA = np.pi - 0.1
-#: the attributes of SlidingOutcomes that hold one entry per run
-RUN_FIELDS = ("omega3", "mu", "alpha", "gamma", "outcome", "t_half", "t_inverted", "t_stop",
-              "min_normal_force", "theta_max", "n_steps")
+#: the results of a run that :func:`~ttlib.inversion_map.outcomes_record` returns
+RECORD_FIELDS = ("outcome", "t_half", "t_inverted", "t_stop", "min_normal_force", "theta_max", "n_steps")
+#: the attributes of SlidingOutcomes that hold one entry per run: its parameters and its results
+RUN_FIELDS = ("omega3", "mu", "alpha", "gamma") + RECORD_FIELDS
 
 
 @dataclass(frozen=True)
