@@ -115,10 +115,10 @@ def rolling_velocity_rate(top: "TippeTop", x: Sequence, dx: Sequence) -> tuple:
     ----------
     top : TippeTop
         The top's parameters.
-    x : sequence of 6 floats or arrays
-        ``(omega, e3)`` [rad/s, -].
-    dx : sequence of 6 floats or arrays
-        Their time derivatives ``(omega_dot, e3_dot)`` [rad/s², 1/s].
+    x : sequence
+        ``(omega, e3)`` [rad/s, -]: six floats, or six arrays of one shape.
+    dx : sequence
+        Their time derivatives ``(omega_dot, e3_dot)`` [rad/s², 1/s], like ``x``.
 
     Returns
     -------
