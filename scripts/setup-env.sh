@@ -4,7 +4,9 @@
 #      python3; or .venv/bin/python if .venv exists);
 #   1. .venv/ (created with $PYTHON if missing) with the exact pins of
 #      requirements.txt and ttlib installed editable from src/ (by uv, itself
-#      pinned there and installed by pip; pip if uv fails);
+#      pinned there and installed by pip; pip if uv fails); the bytecode of the
+#      installed packages is written when they are first imported, not
+#      compiled for all of them at install (see PYTHONDONTWRITEBYTECODE below);
 #   2. MathJax 3.2.2 (from the npm registry, integrity-checked) in
 #      _vendor/mathjax/, which Sphinx copies to _build/html/mathjax/.
 # A second run only compares two stamp files and does nothing else.
@@ -12,6 +14,13 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+
+# Python writes the bytecode of what it imports (under .venv/, src/ and tests/, all
+# ignored by git): each module is compiled once, by the first process that
+# imports it, instead of at install for every file of every package (3 s of
+# compiling instead of 20 s of CPU) or, with PYTHONDONTWRITEBYTECODE set by the
+# caller, again in every test worker, kernel and build.
+unset PYTHONDONTWRITEBYTECODE
 
 PYTHON="${PYTHON:-python3}"
 VENV="$ROOT/.venv"
@@ -80,7 +89,7 @@ install_requirements() {
     if [[ "${TTLIB_INSTALLER:-uv}" == uv && -n "$uv_pin" ]]; then
         log "installing $uv_pin, then requirements.txt with it"
         if "$VENV/bin/python" -m pip install --quiet --no-input "$uv_pin" &&
-           "$VENV/bin/uv" pip install --quiet --compile-bytecode --python "$VENV/bin/python" -r requirements.txt &&
+           "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" -r requirements.txt &&
            "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" --no-deps -e .; then
             return 0
         fi
