@@ -47,8 +47,8 @@ in a thread) and every ``.html`` page under it is opened in Debian's
               such a figure for a cell with the metadata
               ``mystnb: {figure: {caption: ..., name: ...}}``);
 ``animation`` a plotly figure with animation frames (or a Play button) whose
-              Play does not advance it: after clicking its Play button and
-              waiting 1.5 s, no trace's coordinates have changed (a slider
+              Play does not advance it: within 1.5 s of clicking its Play
+              button, no trace's coordinates have changed (a slider
               moving over frames that show nothing new is no animation; also
               reported: a Play button with no frames);
 ``weight``    a page heavier than 1.5 MB (1 500 000 bytes): the size of its
@@ -770,9 +770,16 @@ const btn = Array.from(d.querySelectorAll('.updatemenu-button')).find(
   b => (b.textContent || '').trim().toLowerCase().startsWith('play'));
 const click = (el) => el.dispatchEvent(new MouseEvent('click', {bubbles: true, cancelable: true, view: window}));
 if (btn) click(btn); else Plotly.animate(d, null, {frame: {duration: 50, redraw: true}, fromcurrent: true});
-setTimeout(() => {
-  done({clicked: Boolean(btn), changed: state() !== before});
-}, wait);
+// done as soon as the coordinates change (or after `wait` ms); then paused, as the Pause button does,
+// so that the animation does not go on drawing while the rest of the page is checked
+const t0 = Date.now();
+const poll = () => {
+  const changed = state() !== before;
+  if (!changed && Date.now() - t0 < wait) { setTimeout(poll, 50); return; }
+  Plotly.animate(d, [null], {mode: 'immediate', transition: {duration: 0}, frame: {duration: 0, redraw: false}});
+  done({clicked: Boolean(btn), changed: changed});
+};
+setTimeout(poll, 50);
 """
 
 
