@@ -86,25 +86,17 @@ def _failed_cells(stdout: str) -> set[str]:
     return {Path(m.group(1)).name for m in re.finditer(r"^FAILED (\S+::Cell \d+)", stdout, re.MULTILINE)}
 
 
-def test_unchanged_copies_pass_each_on_one_worker(stored):
-    a = stored["dir"] / "intro_a.ipynb"
-    b = stored["dir"] / "intro_b.ipynb"
-    shutil.copy(stored["small"], a)
-    shutil.copy(stored["small"], b)
-    r = nbval_stage(a, b)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    assert "[nbval] environment: NPY_DISABLE_CPU_FEATURES=" in r.stdout
-    assert "OPENBLAS_NUM_THREADS=1" in r.stdout
-    assert "[nbval-workers] ok: each of the 2 notebooks ran on one worker" in r.stdout
-
-
-def test_planted_faults_each_fail_the_stage(stored):
-    """One run of the stage on two faulty notebooks; each one's cell is reported FAILED:
+def test_planted_faults_fail_the_stage_and_unchanged_copies_pass(stored):
+    """One run of the stage on four notebooks, two unchanged copies and two faulty ones; exactly the
+    faulty ones' cells are reported FAILED, and each notebook runs on one worker:
 
     - a stored output changed by one digit (issue 13: no loss of checking);
     - a round-off-level number printed at full precision and stored by the README's refresh command
       (full SIMD dispatch), which plain nbval at full speed reproduces (issue 14).
     """
+    copies = [stored["dir"] / "intro_a.ipynb", stored["dir"] / "intro_b.ipynb"]
+    for c in copies:
+        shutil.copy(stored["small"], c)
     nb = json.loads(stored["small"].read_text())
     changed = False
     for cell in nb["cells"]:
@@ -124,13 +116,16 @@ def test_planted_faults_each_fail_the_stage(stored):
                             str(roundoff)],
                            cwd=ROOT, capture_output=True, text=True, env=_env(), timeout=300)
     assert plain.returncode == 0, plain.stdout[-3000:]
-    # ... which the nbval stage plays; the changed digit fails it too
-    r = nbval_stage(digit, roundoff)
+    # ... which the nbval stage plays; the changed digit fails it too, and the unchanged copies pass
+    r = nbval_stage(*copies, digit, roundoff)
     assert r.returncode != 0
     assert _failed_cells(r.stdout) == {"intro.ipynb::Cell 0", "roundoff.ipynb::Cell 0"}, r.stdout[-3000:]
+    assert re.search(r"\b2 failed, 2 passed\b", r.stdout), r.stdout[-3000:]
     assert "3.009e-06" in r.stdout
     assert "Cell execution caused an exception" not in r.stdout
-    assert "[nbval-workers] ok: each of the 2 notebooks ran on one worker" in r.stdout
+    assert "[nbval] environment: NPY_DISABLE_CPU_FEATURES=" in r.stdout
+    assert "OPENBLAS_NUM_THREADS=1" in r.stdout
+    assert "[nbval-workers] ok: each of the 4 notebooks ran on one worker" in r.stdout
 
 
 def _workers_module():
