@@ -185,6 +185,7 @@ CERTIFICATE_CASES = (
 @lru_cache(maxsize=None)
 def _certificate(name: str):
     import sympy as sp
+    from sympy.polys.rings import ring
 
     case = {c.name: c for c in CERTIFICATE_CASES}[name]
     p = margin_polynomials()
@@ -192,21 +193,37 @@ def _certificate(name: str):
     names = {"z": z, "alpha": al, "k": k}
     new = {v: sp.Symbol(v, positive=True) for v in case.variables}
     loc = {**names, **new}
-    expr = p[case.polynomial]
+    # z, alpha, k as rational functions of the new variables (the substitutions applied in order)
+    final = {s: s for s in (z, al, k)}
     for old, rhs in case.substitution:
-        expr = expr.subs(names[old], sp.sympify(rhs, locals=loc))
-    expr = expr.subs({names[v]: new[v] for v in case.variables if v in names})   # k kept as a variable
-    num, den = sp.fraction(sp.together(expr))
-    poly = sp.Poly(sp.expand(num), *(new[v] for v in case.variables))
-    return poly, sp.factor(den)
+        r = sp.sympify(rhs, locals=loc)
+        final = {s: f.subs(names[old], r) for s, f in final.items()}
+    final = {s: f.subs({names[v]: new[v] for v in case.variables if v in names}) for s, f in final.items()}
+    ring_, *_ = ring([new[v] for v in case.variables], sp.ZZ)
+    parts = [tuple(map(ring_.from_expr, sp.fraction(sp.together(final[s])))) for s in (z, al, k)]
+    # the polynomial times the product of the denominators to its degrees, in exact integer arithmetic
+    poly = sp.Poly(p[case.polynomial], z, al, k)
+    degrees = poly.degree_list()
+    num = ring_.zero
+    for powers, coeff in poly.terms():
+        term = ring_(coeff)
+        for (n, d), e, top in zip(parts, powers, degrees):
+            term *= n**e * d ** (top - e)
+        num += term
+    den = ring_.one
+    for (_, d), top in zip(parts, degrees):
+        den *= d**top
+    num, den = num.cancel(den)                                 # in lowest terms
+    gens = [new[v] for v in case.variables]
+    return sp.Poly(num.as_expr(), *gens), sp.factor(den.as_expr())
 
 
 def positivity_certificate(name: str) -> tuple:
     r"""The certificate of one case: the polynomial after substitution, with non-negative coefficients.
 
     The case's polynomial (S or :math:`R_\infty`) after the substitution of ``CERTIFICATE_CASES``
-    equals ``numerator / denominator``, the denominator a positive constant times powers of
-    a positive linear form in the new variables.  Every coefficient of the numerator is a non-negative integer, so the case's
+    equals ``numerator / denominator`` in lowest terms, the denominator a positive constant times
+    powers of positive linear forms in the new variables.  Every coefficient of the numerator is a non-negative integer, so the case's
     polynomial is ≥ 0 on its domain.
 
     Parameters
