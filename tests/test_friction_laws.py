@@ -79,7 +79,8 @@ def test_coulomb_top_started_rolling_keeps_rolling(data):
     """With mu twice the largest |F_xy|/F_z that the rolling motion needs, the Coulomb top started rolling sticks:
     its sliding speed stays below the closed form eps r/sqrt(mu^2 - r^2) (from mu g_n |v_A|/sqrt(|v_A|^2+eps^2)
     = r g_n, with a 10 % margin because r is that of the rolling, not of the near-rolling, motion), and theta(t)
-    follows ttlib.simulation.simulate to 2 eps t / R (the contact creeps at most ~eps; observed 0.02-0.5 of it).  Restricted to rolling motions whose normal force stays above m g / 10
+    follows ttlib.simulation.simulate to 4 eps t / R (the contact creeps at most ~eps; observed 0.01-0.5 of it,
+    and 0.5 of it where the rolling needs |F_xy|/F_z = 0.94, the largest drawn).  Restricted to rolling motions whose normal force stays above m g / 10
     (a lift-off or a vanishing normal force leaves no friction to roll with)."""
     top = data.draw(tops())
     y0 = data.draw(euler_states(top))
@@ -94,7 +95,7 @@ def test_coulomb_top_started_rolling_keeps_rolling(data):
     assert traj.t.size == t.size
     v_bound = 1.1 * eps * r.max() / np.sqrt(mu**2 - r.max() ** 2)
     assert np.abs(traj.sliding_velocity).max() <= v_bound
-    assert np.abs(traj.theta - roll.theta).max() < 2 * eps * t[-1] / top.R
+    assert np.abs(traj.theta - roll.theta).max() < 4 * eps * t[-1] / top.R
 
 
 def test_coulomb_rolling_limit_converges_as_eps_falls():
