@@ -260,17 +260,21 @@ def simulate_sliding(top: "TippeTop", y0: ArrayLike, t_eval: ArrayLike, mu: floa
         message, nfev, switches = sol.message, int(sol.nfev), ()
     # while it sticks (v_A = 0 to the integration's accuracy) the velocities are those of the frictionless
     # formulas, the force is the one rolling needs, and the contact factor the frictionless one
-    frictionless = sliding_kernel(top, 0.0)
-    rows = [_dynamics(top, x[:, i], 0.0, "viscous") if sticking[i] else
-            _dynamics(top, x[:, i], mu, friction, eps, patch_radius) for i in range(x.shape[1])]
-    v = np.array([r[3] for r in rows])
-    vA = np.array([r[4] for r in rows])
-    F = np.array([r[5] for r in rows])
+    n = x.shape[1]
+    v, vA, F = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
+    torque, factor = np.zeros(n), np.empty(n)
+    slip = ~sticking
+    if slip.any():
+        xs = x[:, slip]
+        _, _, _, vs, vAs, Fs, _, ts = _dynamics(top, xs, mu, friction, eps, patch_radius)
+        v[slip], vA[slip], F[slip], torque[slip] = vs.T, vAs.T, Fs.T, ts
+        factor[slip] = kernel(xs)[2]
     if sticking.any():
-        stick = stick_kernel(top)
-        F[sticking] = np.array([stick(x[:, i])[1] for i in np.flatnonzero(sticking)])
-    torque = np.array([r[7] for r in rows], dtype=float)
-    factor = np.array([(frictionless if sticking[i] else kernel)(x[:, i])[2] for i in range(x.shape[1])])
+        xs = x[:, sticking]
+        _, _, _, vs, vAs, _, _, _ = _dynamics(top, xs, 0.0, "viscous")
+        v[sticking], vA[sticking] = vs.T, vAs.T
+        F[sticking] = np.array(stick_kernel(top)(xs)[1]).T
+        factor[sticking] = sliding_kernel(top, 0.0)(xs)[2]
     e3 = x[3:6]
     D, lam, E = vector_integrals(top, x[:6], com_velocity=v.T)
     com = np.vstack([x[9], x[10], top.R * (1.0 - top.alpha * e3[2])])
