@@ -76,12 +76,14 @@ def test_viscous_rolling_limit():
 @settings(max_examples=6, phases=SLOW_PHASES)
 @given(st.data())
 def test_coulomb_top_started_rolling_keeps_rolling(data):
-    """With mu twice the largest |F_xy|/F_z that the rolling motion needs, the Coulomb top started rolling sticks:
-    its sliding speed stays below the closed form eps r/sqrt(mu^2 - r^2) (from mu g_n |v_A|/sqrt(|v_A|^2+eps^2)
+    """With mu twice the largest r = |F_xy|/F_z that the rolling motion needs, the Coulomb top started rolling
+    sticks: its sliding speed stays below the closed form eps r/sqrt(mu^2 - r^2) (from mu g_n |v_A|/sqrt(|v_A|^2+eps^2)
     = r g_n, with a 10 % margin because r is that of the rolling, not of the near-rolling, motion), and theta(t)
-    follows ttlib.simulation.simulate to 4 eps t / R (the contact creeps at most ~eps; observed 0.01-0.5 of it,
-    and 0.5 of it where the rolling needs |F_xy|/F_z = 0.94, the largest drawn).  Restricted to rolling motions whose normal force stays above m g / 10
-    (a lift-off or a vanishing normal force leaves no friction to roll with)."""
+    follows ttlib.simulation.simulate to 4 eps t / R (the contact creeps at most ~eps; in 50 random draws and
+    the drawn examples, 0.01 to 2.0 eps t / R).  Restricted to rolling motions whose normal force stays above
+    m g / 10 (a lift-off or a vanishing normal force leaves no friction to roll with) and that need r <= 1, as
+    real contacts provide (beyond, the regularised law's large mu/eps reaches Painleve's singular contact
+    factor: a drawn rolling motion needing r = 1.42 did)."""
     top = data.draw(tops())
     y0 = data.draw(euler_states(top))
     w0 = np.sqrt(top.g / top.R)
@@ -89,6 +91,7 @@ def test_coulomb_top_started_rolling_keeps_rolling(data):
     roll = simulation.simulate(top, y0, t)
     assume(roll.normal_force.min() > 0.1 * top.m * top.g)
     r = np.hypot(*roll.tangential_force.T) / roll.normal_force
+    assume(r.max() <= 1.0)
     mu = 2.0 * max(r.max(), 1e-3)
     eps = 1e-3 * np.sqrt(top.g * top.R)
     traj = sliding.simulate_sliding(top, y0, t, mu, "coulomb", eps=eps, rtol=1e-11, atol=1e-12)
