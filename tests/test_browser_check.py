@@ -298,8 +298,10 @@ def test_fault_report_and_exit_codes(report, browser, tmp_path, capsys):
     clean_site = _write_site(tmp_path / "clean", faults=False)
     assert browser_check.main([str(clean_site), "--sessions", "1"]) == 0      # starts its own browser
     assert "browser check passed: 4 pages" in capsys.readouterr().out
-    (clean_site / "console.html").write_text(FAULTS["console.html"][0])
-    assert browser_check.main([str(clean_site)], drivers=browser) == 1        # reuses the shared ones
+    faulty_site = tmp_path / "faulty"
+    faulty_site.mkdir()
+    (faulty_site / "console.html").write_text(FAULTS["console.html"][0])
+    assert browser_check.main([str(faulty_site)], drivers=browser) == 1       # reuses the shared ones
     assert "planted console error" in capsys.readouterr().out
 
 
