@@ -17,12 +17,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
-# Python writes the bytecode of what it imports (under .venv/, src/ and tests/, all
-# ignored by git): each module is compiled once, by the first process that
-# imports it, instead of at install for every file of every package (3 s of
-# compiling instead of 20 s of CPU) or, with PYTHONDONTWRITEBYTECODE set by the
-# caller, again in every test worker, kernel and build.
-unset PYTHONDONTWRITEBYTECODE
+unset PYTHONDONTWRITEBYTECODE   # bytecode written once, on first import: see scripts/setup-env.sh
 
 config=()
 case "${1:-}" in
