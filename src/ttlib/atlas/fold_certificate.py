@@ -199,7 +199,8 @@ def _certificate(name: str):
         r = sp.sympify(rhs, locals=loc)
         final = {s: f.subs(names[old], r) for s, f in final.items()}
     final = {s: f.subs({names[v]: new[v] for v in case.variables if v in names}) for s, f in final.items()}
-    ring_, *_ = ring([new[v] for v in case.variables], sp.ZZ)
+    gens = [new[v] for v in case.variables]
+    ring_, *_ = ring(gens, sp.ZZ)
     parts = [tuple(map(ring_.from_expr, sp.fraction(sp.together(final[s])))) for s in (z, al, k)]
     # the polynomial times the product of the denominators to its degrees, in exact integer arithmetic
     poly = sp.Poly(p[case.polynomial], z, al, k)
@@ -214,7 +215,6 @@ def _certificate(name: str):
     for (_, d), top in zip(parts, degrees):
         den *= d**top
     num, den = num.cancel(den)                                 # in lowest terms
-    gens = [new[v] for v in case.variables]
     return sp.Poly(num.as_expr(), *gens), sp.factor(den.as_expr())
 
 
